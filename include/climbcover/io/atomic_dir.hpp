@@ -1,0 +1,39 @@
+// Writing an output folder so that a failed or interrupted run leaves the
+// previous folder untouched: everything goes into a temporary sibling folder,
+// which replaces the target only when commit() is called.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace climbcover::io {
+
+class AtomicDir {
+ public:
+  // Creates `<parent>/.<name>.tmp-<pid>-<n>` beside `target`. Throws
+  // InputError when the parent folder cannot be created or written.
+  explicit AtomicDir(const std::filesystem::path& target);
+  ~AtomicDir();  // removes the temporary folder unless committed
+  AtomicDir(const AtomicDir&) = delete;
+  AtomicDir& operator=(const AtomicDir&) = delete;
+
+  // Where to write the files.
+  const std::filesystem::path& path() const { return tmp_; }
+  // Replaces `target` by the temporary folder. The old target (if any) is
+  // moved aside first and removed only after the new one is in place.
+  void commit();
+
+ private:
+  std::filesystem::path target_, tmp_;
+  bool committed_ = false;
+};
+
+// Writes `data` to `file` through a temporary file in the same folder,
+// fsynced and renamed into place. Throws InputError naming `file` on failure.
+void writeFileAtomic(const std::filesystem::path& file, const std::string& data);
+// Writes `data` to `file` (no rename), checking every write. For files inside
+// an AtomicDir. Throws InputError naming `file` on failure (e.g. disk full).
+void writeFile(const std::filesystem::path& file, const std::string& data);
+// Reads a whole file; throws InputError naming it when unreadable.
+std::string readFile(const std::filesystem::path& file);
+
+}  // namespace climbcover::io

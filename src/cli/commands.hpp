@@ -1,0 +1,21 @@
+// The thin command-line layer: each subcommand lives in its own file and
+// registers itself on the CLI11 app. A command parses its options, calls the
+// library, and prints. Errors are thrown (InputError -> exit 2) and turned
+// into one line on stderr by main.cpp.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace climbcover::cli {
+
+// Progress and summaries go to stderr unless --quiet.
+struct Output {
+  bool quiet = false;
+  void progress(const std::string& line) const;
+};
+
+void addInspect(CLI::App& app, Output& out);
+// Commands added by later stages register here too (one line each in main.cpp).
+
+}  // namespace climbcover::cli

@@ -1,0 +1,65 @@
+// climbcover command-line entry point. Exit status: 0 success, 2 bad input or
+// usage (one line on stderr naming the file or option), 1 internal error.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "climbcover/core/error.hpp"
+#include "commands.hpp"
+
+namespace climbcover::cli {
+void Output::progress(const std::string& line) const {
+  if (!quiet) std::cerr << line << "\n";
+}
+}  // namespace climbcover::cli
+
+namespace {
+// Exceptions as one line: multi-line library messages are folded so that the
+// contract "one line on stderr" holds whatever a dependency says.
+std::string oneLine(std::string s) {
+  for (auto& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace climbcover;
+  CLI::App app{
+      "climbcover: full-coverage inspection paths for climbing robots on aircraft fuselages.\n"
+      "Pipeline: inspect (mesh parts and labels) -> prepare (grid assets) -> plan (path).",
+      "climbcover"};
+  app.set_version_flag("--version", std::string("climbcover ") + CLIMBCOVER_VERSION);
+  app.require_subcommand(1);
+  cli::Output out;
+  cli::addInspect(app, out);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "climbcover: " << oneLine(e.what()) << " (see --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "climbcover: " << oneLine(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "climbcover: out of memory (the input is too large for this machine)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "climbcover: internal error: " << oneLine(e.what()) << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "climbcover: internal error\n";
+    return 1;
+  }
+  return 0;
+}
