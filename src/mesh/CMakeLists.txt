@@ -1,0 +1,10 @@
+# Mesh stage: import (assimp), part rules (yaml-cpp), repair and densify (CGAL).
+# CGAL is included only by soup_repair.cpp and densify.cpp.
+add_library(climbcover_mesh STATIC
+  rules.cpp
+  mesh_import.cpp
+  soup_repair.cpp
+)
+target_link_libraries(climbcover_mesh
+  PUBLIC climbcover_core climbcover_io
+  PRIVATE assimp::assimp yaml-cpp CGAL::CGAL)

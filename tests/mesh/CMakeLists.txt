@@ -1,0 +1,1 @@
+climbcover_test(test_mesh SOURCES rules_test.cpp mesh_import_test.cpp LIBS climbcover_mesh)
