@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(climbcover VERSION 0.1.0 LANGUAGES CXX)
+project(climbcover VERSION 0.1.0 LANGUAGES C CXX)  # C: for find_package(MPI), see below
 
 # climbcover: full-coverage inspection paths for climbing robots on aircraft.
 # Every dependency comes from Debian packages (tools/setup installs them).
@@ -26,11 +26,16 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
+# VTK (pulled in by PCL's io component) names MPI::MPI_C in its targets.
+find_package(MPI COMPONENTS C)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search features)
 find_package(OpenMP)
 find_package(GTest REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# PCL: we link its component libraries by name (src/cloud), not
+# PCL_LIBRARIES, which drags in VTK targets that need MPI.
 
 # One static library per pipeline stage, so the dependency graph of the code
 # is the pipeline: core <- mesh <- cloud <- grid <- plan <- io/render <- cli.

@@ -4,6 +4,7 @@ add_library(climbcover_mesh STATIC
   rules.cpp
   mesh_import.cpp
   soup_repair.cpp
+  densify.cpp
 )
 target_link_libraries(climbcover_mesh
   PUBLIC climbcover_core climbcover_io
