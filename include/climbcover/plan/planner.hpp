@@ -1,0 +1,98 @@
+// The planner: grid assets in, full-coverage path out (paper sections 3.3
+// to 3.5, issue 4). Stages, each timed:
+//   grids       B, its dilation, O and the free-space regions (traversability.hpp)
+//   sampling    the inspection segments S (inspection_segment.hpp)
+//   ordering    Algorithm 1 (area.hpp), or the sampling order for --order none
+//   connecting  the weighted A* between consecutive segments (connecting_segment.hpp)
+//   projection  the 3D waypoints (waypoint.hpp) and the statistics
+//
+// Reachability: the robot can only travel within one free-space region (the
+// A* neither leaves the free cells nor crosses the seam). The path covers
+// the region of the start cell; every segment of another region is listed in
+// Plan::unreachable, never silently dropped. With no --start, the start is
+// the first cell of the first segment, in travel order, of the largest
+// region. With --start, the path begins at that cell (a `connect` waypoint)
+// and is joined by A* to the first segment of its region.
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "climbcover/core/grid.hpp"
+#include "climbcover/plan/area.hpp"
+#include "climbcover/plan/connecting_segment.hpp"
+#include "climbcover/plan/inspection_segment.hpp"
+#include "climbcover/plan/traversability.hpp"
+#include "climbcover/plan/waypoint.hpp"
+
+namespace climbcover {
+
+enum class PlanOrder : std::uint8_t {
+  areas,  // Algorithm 1: by areas, boustrophedon inside each (the paper's method)
+  none,   // the paper's "without sorting by areas": sampling order, all in ascending i
+};
+std::string_view name(PlanOrder order);
+std::optional<PlanOrder> parsePlanOrder(std::string_view text);
+
+struct PlannerSettings {
+  double sensor_width = 0.8;           // l_sensor in metres (--sensor-width)
+  std::optional<int> delta_j;          // --delta-j: overrides floor(l_sensor / (2 dz))
+  PlanOrder order = PlanOrder::areas;  // --order
+  std::optional<CellIndex> start;      // --start i,j
+  bool strict = false;                 // --strict: unreachable segments are an error
+};
+
+// delta_j for `geometry`, checked: throws InputError naming --sensor-width
+// or --delta-j when it is below 1 or the sensor is wider than the grid.
+int resolveDeltaJ(const PlannerSettings& settings, const GridGeometry& geometry);
+
+// Coverage as the issue defines it: a cell is covered when an `inspect`
+// waypoint in the same row i lies within delta_j columns of it.
+struct CoverageCounts {
+  std::size_t free_cells = 0, covered_free_cells = 0;
+  std::size_t traversable_cells = 0, covered_traversable_cells = 0;
+};
+
+struct PlanStatistics {
+  std::size_t areas = 0;             // |A| of Algorithm 1
+  std::size_t segments = 0;          // |S|, reachable or not
+  std::size_t inspection_cells = 0;  // `inspect` waypoints
+  std::size_t connecting_cells = 0;  // `connect` waypoints (the paper's interpolated waypoints)
+  // 3D lengths summed over consecutive waypoints: a step is inspection length
+  // when both ends lie in the same inspection segment, connecting otherwise.
+  double inspection_length_m = 0, connecting_length_m = 0, path_length_m = 0;
+  CoverageCounts coverage;
+  std::size_t unreachable_segments = 0, unreachable_cells = 0;  // cells of those segments
+};
+
+struct PlanTimings {  // milliseconds, steady_clock
+  double grids = 0, sampling = 0, ordering = 0, connecting = 0, projection = 0, total = 0;
+};
+
+struct Plan {
+  PlanOrder order = PlanOrder::areas;
+  int delta_j = 0;
+  double sensor_width = 0;  // as given (delta_j may override it)
+  Traversability grids;
+  std::vector<InspectionSegment> segments;  // S in sampling order, `reversed` as travelled
+  AreaDecomposition areas;                  // Algorithm 1, computed for both orders
+  std::vector<int> sequence;                // the reachable segments in travel order
+  // connections[n] leads into sequence[n]: [0] from the start cell (empty
+  // when the start is the first segment's first cell), then d_{k1,k2}.
+  std::vector<ConnectingSegment> connections;
+  std::vector<int> unreachable;  // segments outside the start's region, in sampling order
+  CellIndex start;
+  int start_region = 0;
+  std::vector<Waypoint> waypoints;  // the path P, in travel order
+  PlanStatistics stats;
+  PlanTimings timings;
+};
+
+// Throws InputError for bad settings (naming the option), assets that break
+// the format, a grid with no free cell, and, with `strict`, unreachable segments.
+Plan plan(const GridAssets& assets, const PlannerSettings& settings);
+
+CoverageCounts coverage(const Traversability& grids, const std::vector<Waypoint>& waypoints);
+
+}  // namespace climbcover

@@ -1,0 +1,13 @@
+# Plan stage: the paper's sections 3.3 to 3.5 on grid assets (segments,
+# areas, weighted A*, waypoints). Pure computation: no files, no CLI.
+add_library(climbcover_plan STATIC
+  traversability.cpp
+  inspection_segment.cpp
+  area.cpp
+  connecting_segment.cpp
+  waypoint.cpp
+  planner.cpp
+)
+target_link_libraries(climbcover_plan
+  PUBLIC climbcover_core
+  PRIVATE opencv_core opencv_imgproc)

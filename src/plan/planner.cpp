@@ -1,0 +1,235 @@
+#include "climbcover/plan/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "climbcover/core/error.hpp"
+
+namespace climbcover {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string cellText(CellIndex c) { return std::to_string(c.i) + "," + std::to_string(c.j); }
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void checkGeometry(const GridGeometry& g) {
+  if (g.i_max < 1 || g.j_max < 1) throw InputError("assets", "the grid is empty");
+  if (!(g.dz > 0) || !std::isfinite(g.dz)) throw InputError("assets", "dz must be a positive number of metres");
+  if (!(g.dtheta > 0) || !std::isfinite(g.dtheta)) throw InputError("assets", "dtheta must be positive");
+}
+
+}  // namespace
+
+std::string_view name(PlanOrder order) {
+  switch (order) {
+    case PlanOrder::areas:
+      return "areas";
+    case PlanOrder::none:
+      return "none";
+  }
+  return "unknown";
+}
+
+std::optional<PlanOrder> parsePlanOrder(std::string_view text) {
+  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none})
+    if (text == name(o)) return o;
+  return std::nullopt;
+}
+
+int resolveDeltaJ(const PlannerSettings& s, const GridGeometry& g) {
+  checkGeometry(g);
+  int dj = 0;
+  std::string option;
+  if (s.delta_j) {
+    dj = *s.delta_j;
+    option = "--delta-j " + std::to_string(dj);
+    if (dj < 1) throw InputError(option, "delta_j must be at least 1 cell");
+  } else {
+    if (!(s.sensor_width > 0) || !std::isfinite(s.sensor_width))
+      throw InputError("--sensor-width " + number(s.sensor_width), "the sensor width must be a positive length in metres");
+    const double cells = std::floor(s.sensor_width / (2.0 * g.dz));
+    option = "--sensor-width " + number(s.sensor_width);
+    if (cells < 1)
+      throw InputError(option, "gives delta_j = floor(" + number(s.sensor_width) + " / (2 x " + number(g.dz) +
+                                   " m)) = 0 cells; use a wider sensor, --delta-j 1, or a grid with smaller dz");
+    dj = cells > double(g.j_max) ? g.j_max + 1 : int(cells);
+  }
+  // The sensor line spans 2 delta_j + 1 columns; wider than the grid there
+  // is nothing to plan (and the dilation would swallow every cell).
+  if (2 * std::int64_t(dj) + 1 > std::int64_t(g.j_max))
+    throw InputError(option, "the sensor (2 x delta_j + 1 = " + std::to_string(2 * std::int64_t(dj) + 1) +
+                                 " columns) is wider than the grid (" + std::to_string(g.j_max) + " columns)");
+  return dj;
+}
+
+CoverageCounts coverage(const Traversability& t, const std::vector<Waypoint>& waypoints) {
+  const GridGeometry& g = t.geometry;
+  const int dj = t.delta_j;
+  std::vector<std::uint8_t> inspected(g.cells(), 0);
+  for (const Waypoint& w : waypoints)
+    if (w.kind == WaypointKind::inspect) inspected[g.index(w.cell)] = 1;
+  CoverageCounts c;
+  std::vector<int> previous(std::size_t(g.j_max));
+  for (int i = 0; i < g.i_max; ++i) {
+    const std::size_t row = g.index(i, 0);
+    // Nearest inspected column on the left, then test the right on the way back.
+    int last = -(1 << 30);
+    for (int j = 0; j < g.j_max; ++j) {
+      if (inspected[row + std::size_t(j)]) last = j;
+      previous[std::size_t(j)] = last;
+    }
+    int next = 1 << 30;
+    for (int j = g.j_max - 1; j >= 0; --j) {
+      const std::size_t k = row + std::size_t(j);
+      if (inspected[k]) next = j;
+      const bool covered = j - previous[std::size_t(j)] <= dj || next - j <= dj;
+      if (t.free[k]) {
+        ++c.free_cells;
+        c.covered_free_cells += covered;
+      }
+      if (t.traversable[k]) {
+        ++c.traversable_cells;
+        c.covered_traversable_cells += covered;
+      }
+    }
+  }
+  return c;
+}
+
+Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
+  const auto t_start = Clock::now();
+  const GridGeometry& g = assets.geometry;
+  Plan p;
+  p.order = settings.order;
+  p.sensor_width = settings.sensor_width;
+  p.delta_j = resolveDeltaJ(settings, g);
+  if (settings.start && !g.inside(settings.start->i, settings.start->j))
+    throw InputError("--start " + cellText(*settings.start),
+                     "outside the grid (i in 0.." + std::to_string(g.i_max - 1) + ", j in 0.." +
+                         std::to_string(g.j_max - 1) + ")");
+
+  auto t0 = Clock::now();
+  p.grids = computeTraversability(assets, p.delta_j);
+  p.timings.grids = msSince(t0);
+  if (p.grids.regions == 0)
+    throw InputError("assets", "no free cell: every cell is non-traversable or within delta_j = " +
+                                   std::to_string(p.delta_j) + " cells of an obstacle (try a smaller --sensor-width)");
+  if (settings.start && !p.grids.isFree(*settings.start)) {
+    const CellIndex c = *settings.start;
+    const LabelId l = assets.label[g.index(c)];
+    throw InputError("--start " + cellText(c),
+                     assets.labels.traversable(l)
+                         ? "the cell is within delta_j = " + std::to_string(p.delta_j) +
+                               " cells of an obstacle, where the sensor would overhang it"
+                         : "the cell is '" + assets.labels.name(l) + "', which is not traversable");
+  }
+
+  t0 = Clock::now();
+  p.segments = sampleSegments(p.grids);
+  p.timings.sampling = msSince(t0);
+
+  t0 = Clock::now();
+  p.areas = decomposeAreas(p.segments, p.grids);
+  std::vector<int> order;
+  if (p.order == PlanOrder::areas) {
+    order = p.areas.order();
+    for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = p.areas.reversed[k] != 0;
+  } else {
+    order.resize(p.segments.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);
+  }
+  // Reachability by region: the start's region, or the largest one's first
+  // segment in travel order.
+  const auto regionOf = [&](int k) { return p.grids.regionAt(p.segments[std::size_t(k)].begin()); };
+  if (settings.start) {
+    p.start = *settings.start;
+    p.start_region = p.grids.regionAt(p.start);
+  } else {
+    p.start_region = p.grids.largestRegion();
+  }
+  for (int k : order)
+    if (regionOf(k) == p.start_region) p.sequence.push_back(k);
+  if (p.sequence.empty())  // every region holds a segment by the sampling rule
+    throw std::logic_error("plan: the start's region has no inspection segment");
+  if (!settings.start) p.start = p.segments[std::size_t(p.sequence.front())].begin();
+  for (std::size_t k = 0; k < p.segments.size(); ++k) {
+    if (regionOf(int(k)) != p.start_region) {
+      p.unreachable.push_back(int(k));
+      p.stats.unreachable_cells += std::size_t(p.segments[k].cells());
+    }
+  }
+  p.stats.unreachable_segments = p.unreachable.size();
+  p.timings.ordering = msSince(t0);
+  if (settings.strict && !p.unreachable.empty()) {
+    const InspectionSegment& s = p.segments[std::size_t(p.unreachable.front())];
+    throw InputError("--strict", std::to_string(p.unreachable.size()) + " inspection segments (" +
+                                     std::to_string(p.stats.unreachable_cells) +
+                                     " cells) cannot be reached from the start cell " + cellText(p.start) +
+                                     ", the first at column j = " + std::to_string(s.j) + ", rows " +
+                                     std::to_string(s.i_first) + ".." + std::to_string(s.i_last));
+  }
+
+  t0 = Clock::now();
+  ConnectionPlanner astar(g, p.grids.free);
+  p.connections.reserve(p.sequence.size());
+  CellIndex here = p.start;
+  int previous = -1;
+  std::vector<CellIndex> between;
+  for (int k : p.sequence) {
+    ConnectingSegment c;
+    c.from_segment = previous;
+    c.to_segment = k;
+    c.from = here;
+    c.to = p.segments[std::size_t(k)].begin();
+    if (!astar.connect(c.from, c.to, between, c.cost))  // same region: cannot happen
+      throw std::logic_error("plan: no connection between cells of one region");
+    c.cells = between;
+    p.connections.push_back(std::move(c));
+    here = p.segments[std::size_t(k)].end();
+    previous = k;
+  }
+  p.timings.connecting = msSince(t0);
+
+  t0 = Clock::now();
+  std::size_t count = p.start != p.connections.front().to ? 1 : 0;
+  for (std::size_t n = 0; n < p.sequence.size(); ++n)
+    count += p.connections[n].cells.size() + std::size_t(p.segments[std::size_t(p.sequence[n])].cells());
+  p.waypoints.reserve(count);
+  if (p.start != p.connections.front().to)
+    p.waypoints.push_back(makeWaypoint(assets, p.start, WaypointKind::connect, p.sequence.front()));
+  for (std::size_t n = 0; n < p.sequence.size(); ++n) {
+    const int k = p.sequence[n];
+    for (CellIndex c : p.connections[n].cells) p.waypoints.push_back(makeWaypoint(assets, c, WaypointKind::connect, k));
+    const InspectionSegment& s = p.segments[std::size_t(k)];
+    for (int m = 0; m < s.cells(); ++m) p.waypoints.push_back(makeWaypoint(assets, s.at(m), WaypointKind::inspect, k));
+  }
+
+  PlanStatistics& st = p.stats;
+  st.areas = p.areas.areas.size();
+  st.segments = p.segments.size();
+  for (const Waypoint& w : p.waypoints) (w.kind == WaypointKind::inspect ? st.inspection_cells : st.connecting_cells)++;
+  for (std::size_t n = 1; n < p.waypoints.size(); ++n) {
+    const Waypoint &a = p.waypoints[n - 1], &b = p.waypoints[n];
+    const double d = (b.position - a.position).norm();
+    const bool inspecting = a.kind == WaypointKind::inspect && b.kind == WaypointKind::inspect && a.segment == b.segment;
+    (inspecting ? st.inspection_length_m : st.connecting_length_m) += d;
+  }
+  st.path_length_m = st.inspection_length_m + st.connecting_length_m;
+  st.coverage = coverage(p.grids, p.waypoints);
+  p.timings.projection = msSince(t0);
+  p.timings.total = msSince(t_start);
+  return p;
+}
+
+}  // namespace climbcover

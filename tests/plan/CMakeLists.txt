@@ -1,0 +1,10 @@
+climbcover_test(test_plan
+  SOURCES
+    traversability_test.cpp
+    inspection_segment_test.cpp
+    area_test.cpp
+    connecting_segment_test.cpp
+    waypoint_test.cpp
+    planner_test.cpp
+  LIBS climbcover_plan)
+target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,281 @@
+#include "climbcover/plan/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "climbcover/core/error.hpp"
+#include "test_grids.hpp"
+
+using namespace climbcover;
+using namespace climbcover::testing;
+
+namespace {
+
+PlannerSettings withDeltaJ(int dj, PlanOrder order = PlanOrder::areas) {
+  PlannerSettings s;
+  s.delta_j = dj;
+  s.order = order;
+  return s;
+}
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// Everything the issue promises of a plan, checked against the grids.
+void expectValidPlan(const GridAssets& a, const Plan& p) {
+  const GridGeometry& g = a.geometry;
+  const Traversability& t = p.grids;
+  ASSERT_FALSE(p.waypoints.empty());
+  EXPECT_EQ(p.waypoints.front().cell, p.start);
+  for (std::size_t n = 0; n < p.waypoints.size(); ++n) {
+    const Waypoint& w = p.waypoints[n];
+    ASSERT_TRUE(t.isFree(w.cell)) << "waypoint " << n << " on a non-free cell";
+    EXPECT_NEAR((w.position - a.point(w.cell.i, w.cell.j)).norm(), 0, 1e-12);
+    if (n == 0) continue;
+    const CellIndex u = p.waypoints[n - 1].cell, v = w.cell;
+    ASSERT_TRUE(u != v && std::abs(u.i - v.i) <= 1 && std::abs(u.j - v.j) <= 1)
+        << "waypoints " << n - 1 << " and " << n << " are not distinct 8-neighbours";
+    ASSERT_FALSE(g.crossesSeam(u.i, v.i));
+  }
+  // The inspection waypoints are the reachable segments, whole, in travel order.
+  std::vector<Waypoint> inspect;
+  for (const Waypoint& w : p.waypoints)
+    if (w.kind == WaypointKind::inspect) inspect.push_back(w);
+  std::size_t n = 0;
+  for (int k : p.sequence) {
+    const InspectionSegment& s = p.segments[std::size_t(k)];
+    for (int m = 0; m < s.cells(); ++m, ++n) {
+      ASSERT_LT(n, inspect.size());
+      EXPECT_EQ(inspect[n].cell, s.at(m));
+      EXPECT_EQ(inspect[n].segment, k);
+    }
+  }
+  EXPECT_EQ(n, inspect.size());
+  // Reachability: the sequence is exactly the segments of the start's region.
+  std::vector<std::uint8_t> listed(p.segments.size(), 0);
+  for (int k : p.sequence) listed[std::size_t(k)] |= 1;
+  for (int k : p.unreachable) listed[std::size_t(k)] |= 2;
+  for (std::size_t k = 0; k < p.segments.size(); ++k) {
+    const bool mine = t.regionAt(p.segments[k].begin()) == p.start_region;
+    EXPECT_EQ(listed[k], mine ? 1 : 2) << "segment " << k;
+  }
+  // Coverage (the issue's definition), by brute force: every free cell of
+  // the start's region is covered.
+  std::vector<std::uint8_t> inspected(g.cells(), 0);
+  for (const Waypoint& w : inspect) inspected[g.index(w.cell)] = 1;
+  std::size_t free_cells = 0, covered_free = 0;
+  for (int i = 0; i < g.i_max; ++i)
+    for (int j = 0; j < g.j_max; ++j) {
+      if (!t.isFree(i, j)) continue;
+      bool covered = false;
+      for (int c = std::max(0, j - p.delta_j); c <= std::min(g.j_max - 1, j + p.delta_j); ++c)
+        covered = covered || inspected[g.index(i, c)];
+      ++free_cells;
+      covered_free += covered;
+      if (t.regionAt({i, j}) == p.start_region) {
+        EXPECT_TRUE(covered) << "free cell " << i << "," << j << " uncovered";
+      }
+    }
+  EXPECT_EQ(p.stats.coverage.free_cells, free_cells);
+  EXPECT_EQ(p.stats.coverage.covered_free_cells, covered_free);
+  // Statistics add up.
+  EXPECT_EQ(p.stats.inspection_cells, inspect.size());
+  EXPECT_EQ(p.stats.inspection_cells + p.stats.connecting_cells, p.waypoints.size());
+  double length = 0;
+  for (std::size_t k = 1; k < p.waypoints.size(); ++k)
+    length += (p.waypoints[k].position - p.waypoints[k - 1].position).norm();
+  EXPECT_NEAR(p.stats.path_length_m, length, 1e-9 * (1 + length));
+  EXPECT_EQ(p.stats.segments, p.segments.size());
+  EXPECT_EQ(p.stats.unreachable_segments, p.unreachable.size());
+}
+
+}  // namespace
+
+TEST(PlanOrder, NamesRoundTrip) {
+  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none}) EXPECT_EQ(parsePlanOrder(name(o)), o);
+  EXPECT_FALSE(parsePlanOrder("sorted").has_value());
+}
+
+TEST(Planner, RandomGridsGiveFullCoverageOfTheReachableRegion) {
+  int with_unreachable = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    const GridAssets a = randomAssets(seed, 30 + int(seed * 7 % 50), 40 + int(seed * 17 % 80), 3 + int(seed % 9));
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+      for (int dj : {1, 2, 4}) {
+        SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::string(name(order)) + " delta_j " +
+                     std::to_string(dj));
+        Plan p;
+        try {
+          p = plan(a, withDeltaJ(dj, order));
+        } catch (const InputError&) {
+          continue;  // a random grid may have no free cell at this delta_j
+        }
+        expectValidPlan(a, p);
+        with_unreachable += !p.unreachable.empty();
+      }
+    }
+  }
+  EXPECT_GT(with_unreachable, 0) << "the random grids should include unreachable pockets";
+}
+
+TEST(Planner, CylinderHasExactLengthsAndOneBoustrophedonArea) {
+  const double radius = 2.0, dz = 0.24;
+  const GridAssets a = cylinder(40, 12, radius, dz);
+  PlannerSettings s;
+  s.sensor_width = 1.0;  // delta_j = floor(1.0 / 0.48) = 2
+  const Plan p = plan(a, s);
+  expectValidPlan(a, p);
+  EXPECT_EQ(p.delta_j, 2);
+  ASSERT_EQ(p.segments.size(), 6u);  // columns 0, 2, ..., 10, each a whole column
+  EXPECT_EQ(p.stats.areas, 1u);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(p.segments[k].reversed, k % 2 == 1);
+  // Each connection steps along the edge row: one cell between, 2 dz long.
+  EXPECT_EQ(p.stats.connecting_cells, 5u);
+  const double chord = 2 * radius * std::sin(a.geometry.dtheta / 2);
+  EXPECT_NEAR(p.stats.inspection_length_m, 6 * 39 * chord, 1e-5);
+  EXPECT_NEAR(p.stats.connecting_length_m, 5 * 2 * dz, 1e-5);
+  EXPECT_EQ(p.stats.coverage.covered_free_cells, 480u);
+  EXPECT_EQ(p.stats.coverage.covered_traversable_cells, 480u);
+  EXPECT_TRUE(p.unreachable.empty());
+}
+
+TEST(Planner, OrderNoneReproducesTheSamplingOrder) {
+  for (unsigned seed : {3u, 8u, 21u}) {
+    const GridAssets a = randomAssets(seed, 50, 70, 5);
+    const Plan p = plan(a, withDeltaJ(2, PlanOrder::none));
+    expectValidPlan(a, p);
+    std::vector<int> expected;
+    for (std::size_t k = 0; k < p.segments.size(); ++k)
+      if (p.grids.regionAt(p.segments[k].begin()) == p.start_region) expected.push_back(int(k));
+    EXPECT_EQ(p.sequence, expected);
+    for (const auto& s : p.segments) EXPECT_FALSE(s.reversed);
+  }
+}
+
+TEST(Planner, AreasOrderAppliesAlgorithm1) {
+  const GridAssets a = randomAssets(12, 60, 90, 6);
+  const Plan p = plan(a, withDeltaJ(2));
+  expectValidPlan(a, p);
+  std::vector<int> expected;
+  for (int k : p.areas.order())
+    if (p.grids.regionAt(p.segments[std::size_t(k)].begin()) == p.start_region) expected.push_back(k);
+  EXPECT_EQ(p.sequence, expected);
+  for (std::size_t k = 0; k < p.segments.size(); ++k) EXPECT_EQ(p.segments[k].reversed, p.areas.reversed[k] != 0);
+}
+
+TEST(Planner, UnreachablePocketsAreReportedNotDropped) {
+  // A closed ring of hatch around a free pocket.
+  GridAssets a = cylinder(60, 40);
+  paintRect(a, 20, 10, 1, 20, label::kHatch);
+  paintRect(a, 39, 10, 1, 20, label::kHatch);
+  paintRect(a, 20, 10, 20, 1, label::kHatch);
+  paintRect(a, 20, 29, 20, 1, label::kHatch);
+  const Plan p = plan(a, withDeltaJ(1));
+  expectValidPlan(a, p);
+  ASSERT_FALSE(p.unreachable.empty());
+  std::size_t pocket_cells = 0;
+  for (int k : p.unreachable) {
+    const InspectionSegment& s = p.segments[std::size_t(k)];
+    EXPECT_TRUE(s.j > 10 && s.j < 29 && s.i_first > 20 && s.i_last < 39);
+    pocket_cells += std::size_t(s.cells());
+  }
+  EXPECT_EQ(p.stats.unreachable_cells, pocket_cells);
+  EXPECT_EQ(pocket_cells, 16u * 16u);  // rows 22..37, columns 12..27 stay free
+  EXPECT_LT(p.stats.coverage.covered_free_cells, p.stats.coverage.free_cells);
+
+  // --strict turns them into an error; --start inside the pocket plans it.
+  PlannerSettings strict = withDeltaJ(1);
+  strict.strict = true;
+  EXPECT_NE(messageOf([&] { plan(a, strict); }).find("--strict"), std::string::npos);
+  PlannerSettings inside = withDeltaJ(1);
+  inside.start = CellIndex{30, 20};
+  const Plan q = plan(a, inside);
+  expectValidPlan(a, q);
+  EXPECT_EQ(q.stats.inspection_cells, pocket_cells);
+  EXPECT_EQ(q.unreachable.size(), p.sequence.size());
+}
+
+TEST(Planner, StartCellBeginsThePath) {
+  const GridAssets a = cylinder(40, 20);
+  PlannerSettings s = withDeltaJ(2);
+  s.start = CellIndex{20, 9};
+  const Plan p = plan(a, s);
+  expectValidPlan(a, p);
+  EXPECT_EQ(p.waypoints.front().kind, WaypointKind::connect);
+  EXPECT_EQ(p.waypoints.front().segment, p.sequence.front());
+  EXPECT_EQ(p.connections.front().from, (CellIndex{20, 9}));
+  EXPECT_EQ(p.connections.front().from_segment, -1);
+}
+
+TEST(Planner, IdenticalInputsGiveIdenticalPlans) {
+  const GridAssets a = randomAssets(77, 70, 110, 8);
+  const Plan p = plan(a, withDeltaJ(2)), q = plan(a, withDeltaJ(2));
+  ASSERT_EQ(p.waypoints.size(), q.waypoints.size());
+  for (std::size_t n = 0; n < p.waypoints.size(); ++n) {
+    EXPECT_EQ(p.waypoints[n].cell, q.waypoints[n].cell);
+    EXPECT_EQ(p.waypoints[n].kind, q.waypoints[n].kind);
+    EXPECT_EQ(p.waypoints[n].segment, q.waypoints[n].segment);
+    EXPECT_EQ(p.waypoints[n].position, q.waypoints[n].position);
+  }
+  EXPECT_EQ(p.stats.path_length_m, q.stats.path_length_m);
+}
+
+TEST(Planner, SortingByAreasShortensThePath) {
+  // A fuselage-like layout: hatches and window strips on both sides, wing
+  // roots low on the sides (one across the seam), as in the paper's Figure 7.
+  GridAssets a = cylinder(100, 226);
+  paintRect(a, 20, 60, 8, 30, label::kWing);    // wing root, theta near -pi/2 .. 0
+  paintRect(a, 96, 60, 8, 30, label::kWing);    // the other, across the seam
+  paintRect(a, 40, 20, 12, 4, label::kHatch);   // doors
+  paintRect(a, 40, 150, 12, 4, label::kHatch);
+  paintRect(a, 60, 10, 3, 200, label::kWindow);  // traversable: no effect on B
+  paintRect(a, 70, 120, 6, 6, label::kHatch);
+  const Plan areas = plan(a, withDeltaJ(1, PlanOrder::areas));
+  const Plan none = plan(a, withDeltaJ(1, PlanOrder::none));
+  expectValidPlan(a, areas);
+  expectValidPlan(a, none);
+  EXPECT_EQ(areas.stats.inspection_cells, none.stats.inspection_cells);
+  EXPECT_LE(areas.stats.path_length_m, 0.6 * none.stats.path_length_m);
+  EXPECT_LE(double(areas.stats.connecting_cells), 0.2 * double(none.stats.connecting_cells));
+}
+
+TEST(PlannerSettings, ValidationNamesTheOption) {
+  const GridAssets a = cylinder(40, 30);  // dz = 0.24
+  PlannerSettings s;
+  s.sensor_width = 0.4;  // floor(0.4 / 0.48) = 0
+  EXPECT_NE(messageOf([&] { plan(a, s); }).find("--sensor-width"), std::string::npos);
+  s.sensor_width = -1;
+  EXPECT_NE(messageOf([&] { plan(a, s); }).find("--sensor-width"), std::string::npos);
+  s.sensor_width = 0.8;
+  EXPECT_EQ(resolveDeltaJ(s, a.geometry), 1);
+  s.sensor_width = 100;  // wider than 30 columns
+  EXPECT_NE(messageOf([&] { plan(a, s); }).find("wider than the grid"), std::string::npos);
+  s.delta_j = 0;
+  EXPECT_NE(messageOf([&] { plan(a, s); }).find("--delta-j"), std::string::npos);
+  s.delta_j = 3;  // overrides the sensor width
+  EXPECT_EQ(resolveDeltaJ(s, a.geometry), 3);
+  s.delta_j = 15;
+  EXPECT_NE(messageOf([&] { plan(a, s); }).find("--delta-j"), std::string::npos);
+
+  PlannerSettings start = withDeltaJ(2);
+  start.start = CellIndex{40, 3};
+  EXPECT_NE(messageOf([&] { plan(a, start); }).find("--start 40,3"), std::string::npos);
+  GridAssets b = a;
+  b.label[b.geometry.index(10, 10)] = label::kHatch;
+  start.start = CellIndex{10, 10};
+  EXPECT_NE(messageOf([&] { plan(b, start); }).find("hatch"), std::string::npos);
+  start.start = CellIndex{11, 11};  // traversable but inside the dilation
+  EXPECT_NE(messageOf([&] { plan(b, start); }).find("--start 11,11"), std::string::npos);
+
+  GridAssets none = a;
+  for (auto& l : none.label) l = label::kHatch;
+  EXPECT_NE(messageOf([&] { plan(none, withDeltaJ(1)); }).find("no free cell"), std::string::npos);
+}
