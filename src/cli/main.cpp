@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Output out;
   cli::addInspect(app, out);
+  cli::addPrepare(app, out);
+  cli::addInfo(app, out);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 // The translation unit of the densify stage that includes CGAL's remeshing.
 #include "climbcover/mesh/densify.hpp"
 
+#include <Eigen/Geometry>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>

@@ -1,0 +1,48 @@
+// `climbcover info`: prints the same summary `prepare` prints, from the files,
+// after validating the whole folder (a folder that `info` accepts is one that
+// `plan` can read).
+#include "info_cmd.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "climbcover/io/assets_io.hpp"
+
+namespace climbcover::cli {
+namespace {
+
+struct InfoOptions {
+  std::string dir;
+  bool json = false;
+  std::size_t max_cells = io::AssetLimits{}.max_cells;
+};
+
+void runInfo(const InfoOptions& o) {
+  io::AssetLimits limits;
+  limits.max_cells = o.max_cells;
+  const io::AssetsFile a = io::readAssets(o.dir, limits);
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["assets"] = o.dir;
+    for (auto& [key, value] : io::summaryJson(a).items()) j[key] = value;
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+  } else {
+    std::cout << "assets:      " << o.dir << "\n" << io::summary(a);
+  }
+  std::cout.flush();
+}
+
+}  // namespace
+
+void addInfo(CLI::App& app, Output&) {
+  auto o = std::make_shared<InfoOptions>();
+  CLI::App* sub = app.add_subcommand("info", "Summarise a grid assets folder (what prepare wrote) and check it is valid");
+  sub->add_option("assets", o->dir, "Grid assets folder (grid.json, labels.png, radius.tiff, normals.tiff)")->required();
+  sub->add_flag("--json", o->json, "Print the summary as JSON");
+  sub->add_option("--max-cells", o->max_cells, "Refuse grids with more cells than this (checked before reading layers)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->callback([o] { runInfo(*o); });
+}
+
+}  // namespace climbcover::cli

@@ -1,0 +1,227 @@
+#include "climbcover/prepare/prepare.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/normals.hpp"
+#include "climbcover/core/error.hpp"
+#include "climbcover/grid/surface_exact.hpp"
+#include "climbcover/mesh/densify.hpp"
+#include "climbcover/mesh/mesh_import.hpp"
+#include "climbcover/mesh/rules.hpp"
+
+namespace climbcover {
+namespace fs = std::filesystem;
+namespace {
+
+class Timer {
+ public:
+  Timer(std::vector<StepTime>* out, std::string step) : out_(out), step_(std::move(step)) {}
+  ~Timer() {
+    if (out_)
+      out_->push_back({step_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count()});
+  }
+
+ private:
+  std::vector<StepTime>* out_;
+  std::string step_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+void say(const Progress& p, const std::string& s) {
+  if (p) p(s);
+}
+
+// Errors about the data itself (no fuselage, ...) come from stages that do
+// not know the file; name it here. Option errors already name the option.
+template <class F>
+auto namingInput(const fs::path& input, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("--", 0) == 0) throw;
+    throw InputError(input.string(), what);
+  }
+}
+
+std::string lowerExt(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+Rules loadRules(const PrepareSettings& s) { return s.rules.empty() ? Rules::builtin() : Rules::load(s.rules); }
+
+// Default max_edge: half the smaller of dz and the arc rho_max * dtheta.
+double defaultMaxEdge(const PrepareSettings& s, double rho_max) {
+  const double rows = std::max(1.0, std::round(360.0 / s.unfold.dtheta_deg));
+  const double dtheta = 2 * M_PI / rows;
+  return 0.5 * std::min(s.unfold.dz, rho_max > 0 ? rho_max * dtheta : s.unfold.dz);
+}
+
+void checkScale(const LabelledMesh& mesh, const fs::path& input) {
+  // Points become floats: beyond ~1e6 m their spacing exceeds a millimetre.
+  double m = 0;
+  for (const auto& v : mesh.vertices) m = std::max(m, v.cwiseAbs().maxCoeff());
+  if (m > 1e6)
+    throw InputError(input.string(), "coordinates reach " + std::to_string(m) +
+                                         ": too large for a model in metres (scale or recentre it)");
+}
+
+nlohmann::json frameOptions(const PrepareSettings& s) {
+  nlohmann::json j;
+  j["axis"] = s.frame.axis.name();
+  if (s.frame.up) j["up"] = {s.frame.up->x(), s.frame.up->y(), s.frame.up->z()};
+  if (s.frame.origin) j["origin"] = {s.frame.origin->x(), s.frame.origin->y(), s.frame.origin->z()};
+  return j;
+}
+
+}  // namespace
+
+SurfaceMode parseSurfaceMode(const std::string& text) {
+  if (text == "paper") return SurfaceMode::kPaper;
+  if (text == "exact") return SurfaceMode::kExact;
+  throw InputError("--surface", "'" + text + "' is not paper or exact");
+}
+
+std::string surfaceModeName(SurfaceMode m) { return m == SurfaceMode::kExact ? "exact" : "paper"; }
+
+bool isPointCloudFile(const fs::path& input) {
+  const std::string ext = lowerExt(input);
+  if (ext == ".pcd") return true;
+  if (ext != ".ply") return false;
+  std::ifstream in(input, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 2000 && std::getline(in, line); ++n) {
+    if (line.rfind("end_header", 0) == 0) break;
+    std::istringstream ls(line);
+    std::string a, b;
+    long count = 0;
+    if (ls >> a >> b >> count && a == "element" && b == "face" && count > 0) return false;
+  }
+  return true;
+}
+
+DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, const Progress& progress,
+                           std::vector<StepTime>* timings) {
+  DenseMesh d;
+  const Rules rules = loadRules(s);
+  d.labels = rules.labels();
+  {
+    Timer t(timings, "import");
+    say(progress, "import: reading " + input.string() + " (rules: " + rules.source() + ")");
+    ImportSettings is;
+    is.max_triangles = s.max_triangles;
+    ImportStats st;
+    d.mesh = importMesh(input, rules, is, &st);
+    d.triangles_read = st.triangles_read;
+    if (d.mesh.faces.empty()) throw InputError(input.string(), "no part is kept by the rules (every part was dropped)");
+    checkScale(d.mesh, input);
+    say(progress, "import: " + std::to_string(st.triangles_kept) + " triangles kept of " +
+                      std::to_string(st.triangles_read) + " in " + std::to_string(d.mesh.parts.size()) + " parts");
+  }
+  // The default edge length needs rho_max, which needs the frame, which is
+  // best found on a dense cloud: densify at dz/2 first, and again finer in
+  // the rare case where the arc rho_max * dtheta is the smaller bound.
+  double h = s.max_edge > 0 ? s.max_edge : 0.5 * s.unfold.dz;
+  for (int pass = 0; pass < 2; ++pass) {
+    {
+      Timer t(timings, pass == 0 ? "densify" : "densify (finer)");
+      say(progress, "densify: splitting edges longer than " + std::to_string(h) + " m");
+      d.cloud = densify(d.mesh, h, s.max_points);
+    }
+    {
+      Timer t(timings, "frame");
+      d.frame = namingInput(input, [&] { return chooseFrame(d.cloud, d.labels, s.frame); });
+    }
+    d.max_edge = h;
+    if (s.max_edge > 0) break;
+    const BodyExtent body = bodyExtent(d.cloud, d.frame, d.labels);
+    const double wanted = defaultMaxEdge(s, body.rho_max);
+    if (wanted >= h * 0.999) break;
+    h = wanted;
+  }
+  say(progress, "densify: " + std::to_string(d.cloud.size()) + " points");
+  return d;
+}
+
+PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Progress& progress) {
+  validate(s.unfold);
+  PrepareResult r;
+  LabelTable labels;
+  CylFrame frame;
+  DenseMesh dense;
+  r.from_mesh = !isPointCloudFile(input);
+  if (r.from_mesh) {
+    dense = importAndDensify(input, s, progress, &r.timings);
+    labels = dense.labels;
+    frame = dense.frame;
+    r.cloud = std::move(dense.cloud);
+    r.max_edge = dense.max_edge;
+    r.input_triangles = dense.triangles_read;
+  } else {
+    if (s.surface == SurfaceMode::kExact)
+      throw InputError("--surface", "exact needs a mesh; " + input.string() + " is a point cloud");
+    labels = loadRules(s).labels();
+    Timer t(&r.timings, "read cloud");
+    say(progress, "read: " + input.string());
+    r.cloud = readLabelledCloud(input, labels, s.max_points);
+    frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
+  }
+  if (!r.cloud.hasNormals()) {
+    Timer t(&r.timings, "normals");
+    say(progress, "normals: PCA over " + std::to_string(s.normal_neighbours) + " neighbours (PCL)");
+    NormalSettings ns;
+    ns.k_neighbours = s.normal_neighbours;
+    estimateNormals(r.cloud, frame, ns);
+  }
+  UnfoldResult u;
+  {
+    Timer t(&r.timings, "unfold");
+    if (s.surface == SurfaceMode::kPaper) {
+      say(progress, "unfold: largest radius per cell (paper rule)");
+      u = namingInput(input, [&] { return unfold(r.cloud, frame, labels, s.unfold); });
+    } else {
+      say(progress, "unfold: one ray per cell centre (exact surface)");
+      const BodyExtent body = bodyExtent(r.cloud, frame, labels);
+      const auto range = namingInput(input, [&] { return axialRange(s.unfold, body); });
+      const GridGeometry g = makeGeometry(s.unfold, range[0], range[1]);
+      const double tol = attachTolerance(s.unfold, g, body.rho_max);
+      const PackedSamples hits = castCellRays(dense.mesh, frame, g);
+      u = unfoldSamples(hits, frame, g, labels, s.unfold, tol);
+      u.report.points_total = r.cloud.size();
+    }
+  }
+  r.report = u.report;
+  r.assets.grid = std::move(u.grid);
+
+  nlohmann::json src;
+  src["input"] = input.string();
+  src["sha256"] = io::sha256FileHex(input);
+  src["kind"] = r.from_mesh ? "mesh" : "cloud";
+  src["rules"] = s.rules.empty() ? std::string("built-in") : s.rules;
+  if (!s.rules.empty()) src["rules_sha256"] = io::sha256FileHex(s.rules);
+  nlohmann::json opt;
+  opt["surface"] = surfaceModeName(s.surface);
+  opt["dtheta_deg"] = s.unfold.dtheta_deg;
+  opt["dz"] = s.unfold.dz;
+  opt["seam_deg"] = s.unfold.seam_deg;
+  if (s.unfold.z_range) opt["z_range"] = {(*s.unfold.z_range)[0], (*s.unfold.z_range)[1]};
+  opt["attach_tol"] = u.report.attach_tol;
+  opt["tie_break"] = tieBreakName(s.unfold.tie_break);
+  opt["frame"] = frameOptions(s);
+  if (r.from_mesh) opt["max_edge"] = r.max_edge;
+  opt["normal_neighbours"] = s.normal_neighbours;
+  src["options"] = opt;
+  src["points"] = r.cloud.size();
+  src["holes"] = {{"filled", u.report.holes_filled}, {"empty", u.report.holes_left_empty}};
+  r.assets.source = src;
+  return r;
+}
+
+}  // namespace climbcover
