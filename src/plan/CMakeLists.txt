@@ -7,6 +7,7 @@ add_library(climbcover_plan STATIC
   connecting_segment.cpp
   waypoint.cpp
   planner.cpp
+  large_buffer.cpp
 )
 target_link_libraries(climbcover_plan
   PUBLIC climbcover_core

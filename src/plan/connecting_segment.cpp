@@ -5,6 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bucket_queue.hpp"
+#include "large_buffer.hpp"
+
 namespace climbcover {
 namespace {
 
@@ -13,16 +16,20 @@ constexpr int kDi[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 constexpr int kDj[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 const double kLen[8] = {M_SQRT2, 1.0, M_SQRT2, 1.0, 1.0, M_SQRT2, 1.0, M_SQRT2};
 constexpr std::uint8_t kNoParent = 255;
+// f-width of one bucket of the open list, in cost units (a step costs 1 to
+// 2 sqrt 2): small enough that a bucket holds a few hundred nodes.
+constexpr double kBucketWidth = 0.02;
 
 }  // namespace
 
-ConnectionPlanner::ConnectionPlanner(const GridGeometry& geometry, const std::vector<std::uint8_t>& free)
-    : geometry_(geometry), width_(std::size_t(geometry.j_max) + 2) {
+ConnectionPlanner::ConnectionPlanner(const GridGeometry& geometry, const std::vector<std::uint8_t>& free,
+                                     Heuristic heuristic)
+    : geometry_(geometry), heuristic_(heuristic), width_(std::size_t(geometry.j_max) + 2) {
   if (free.size() != geometry.cells()) throw std::invalid_argument("ConnectionPlanner: mask does not match the grid");
   const std::size_t height = std::size_t(geometry.i_max) + 2;
   if (height * width_ >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("ConnectionPlanner: grid too large for 32-bit cell indices");
-  passable_.assign(height * width_, 0);
+  detail::assignLarge(passable_, height * width_, std::uint8_t(0));
   for (int i = 0; i < geometry.i_max; ++i) {
     const std::uint8_t* src = &free[geometry.index(i, 0)];
     std::uint8_t* dst = &passable_[(std::size_t(i) + 1) * width_ + 1];
@@ -30,13 +37,21 @@ ConnectionPlanner::ConnectionPlanner(const GridGeometry& geometry, const std::ve
   }
   weight_.assign(height, 0.0);
   for (int i = 0; i < geometry.i_max; ++i) weight_[std::size_t(i) + 1] = 1.0 + std::fabs(std::cos(geometry.theta(i)));
-  g_.assign(height * width_, 0.0);
-  stamp_.assign(height * width_, 0);
-  parent_dir_.assign(height * width_, kNoParent);
+  row_prefix_.assign(height + 1, 0.0);
+  for (std::size_t r = 0; r < height; ++r) row_prefix_[r + 1] = row_prefix_[r] + weight_[r];
+  state_ = std::make_unique<detail::LazyZeroArray<CellState>>(height * width_);
   for (int k = 0; k < 8; ++k) offset_[k] = std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width_) + kDj[k];
-  heap_.reserve(1024);
+  open_ = std::make_unique<OpenList>(kBucketWidth);
   trace_.reserve(1024);
 }
+
+bool ConnectionPlanner::Worse::operator()(const Node& a, const Node& b) const {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.idx > b.idx;
+}
+
+ConnectionPlanner::~ConnectionPlanner() = default;
 
 double ConnectionPlanner::stepCost(CellIndex a, CellIndex b) const {
   const int di = b.i - a.i, dj = b.j - a.j;
@@ -52,60 +67,61 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
     throw std::invalid_argument("ConnectionPlanner: both ends must be free cells");
   if (from == to) return true;
 
+  detail::LazyZeroArray<CellState>& state = *state_;
   if (++generation_ == 0) {  // 2^32 searches: restart the stamps once
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    state.clear();
     generation_ = 1;
   }
   const std::uint32_t gen = generation_;
   const std::uint32_t source = padded(from), target = padded(to);
   const int ti = to.i + 1, tj = to.j + 1;  // padded coordinates
-  const auto worse = [](const Node& a, const Node& b) {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.idx > b.idx;
-  };
+  const bool rows = heuristic_ == Heuristic::rows;
+  const double* prefix = row_prefix_.data();
   const auto heuristic = [&](int i, int j) {
     const double di = i - ti, dj = j - tj;
-    return std::sqrt(di * di + dj * dj);
+    if (!rows) return std::sqrt(di * di + dj * dj);
+    // Every row between here and the target row must be entered once, at
+    // w(row) per unit of length; every column costs at least 1 more, except
+    // where a diagonal step enters a row and a column at once, for at least
+    // sqrt 2 - 1 more. With w >= 1 this is at least the octile distance and
+    // so at least the Euclidean one: no need to take the maximum.
+    const double w_rows = i < ti ? prefix[ti + 1] - prefix[i + 1] : prefix[i] - prefix[ti];
+    const double a = std::fabs(di), b = std::fabs(dj);
+    return w_rows + b - (2.0 - M_SQRT2) * std::min(a, b);
   };
 
-  heap_.clear();
-  g_[source] = 0;
-  stamp_[source] = gen;
-  parent_dir_[source] = kNoParent;
-  heap_.push_back({heuristic(from.i + 1, from.j + 1), 0.0, source});
+  OpenList& open = *open_;
+  const double h0 = heuristic(from.i + 1, from.j + 1);
+  open.reset(h0);
+  state[source] = {0.0, gen, kNoParent};
+  open.push({h0, 0.0, source, from.i + 1});
   bool found = false;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), worse);
-    const Node n = heap_.back();
-    heap_.pop_back();
-    if (n.g > g_[n.idx]) continue;  // stale: a cheaper way was found after this push
+  Node n{};
+  while (open.pop(n)) {
+    if (n.g > state[n.idx].g) continue;  // stale: a cheaper way was found after this push
     if (n.idx == target) {
       found = true;
       break;
     }
     ++expanded_;
-    const int row = int(n.idx / width_), col = int(n.idx - std::size_t(row) * width_);
+    const int row = n.row, col = int(n.idx - std::size_t(row) * width_);
     for (int k = 0; k < 8; ++k) {
       const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
       if (!passable_[nb]) continue;
       const int nr = row + kDi[k];
       const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];
-      if (stamp_[nb] == gen && gn >= g_[nb]) continue;
-      stamp_[nb] = gen;
-      g_[nb] = gn;
-      parent_dir_[nb] = std::uint8_t(k);
-      heap_.push_back({gn + heuristic(nr, col + kDj[k]), gn, nb});
-      std::push_heap(heap_.begin(), heap_.end(), worse);
+      CellState& c = state[nb];
+      if (c.stamp == gen && gn >= c.g) continue;
+      c = {gn, gen, std::uint8_t(k)};
+      open.push({gn + heuristic(nr, col + kDj[k]), gn, nb, nr});
     }
   }
   if (!found) return false;
 
-  cost = g_[target];
+  cost = state[target].g;
   trace_.clear();
-  for (std::uint32_t c = parent_dir_[target] == kNoParent ? source
-                                                          : std::uint32_t(std::ptrdiff_t(target) - offset_[parent_dir_[target]]);
-       c != source; c = std::uint32_t(std::ptrdiff_t(c) - offset_[parent_dir_[c]]))
+  for (std::uint32_t c = std::uint32_t(std::ptrdiff_t(target) - offset_[state[target].parent]); c != source;
+       c = std::uint32_t(std::ptrdiff_t(c) - offset_[state[c].parent]))
     trace_.push_back(c);
   between.reserve(trace_.size());
   for (auto it = trace_.rbegin(); it != trace_.rend(); ++it) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "climbcover/core/error.hpp"
+#include "large_buffer.hpp"
 
 namespace climbcover {
 namespace {
@@ -76,7 +77,8 @@ int resolveDeltaJ(const PlannerSettings& s, const GridGeometry& g) {
 CoverageCounts coverage(const Traversability& t, const std::vector<Waypoint>& waypoints) {
   const GridGeometry& g = t.geometry;
   const int dj = t.delta_j;
-  std::vector<std::uint8_t> inspected(g.cells(), 0);
+  std::vector<std::uint8_t> inspected;
+  detail::assignLarge(inspected, g.cells(), std::uint8_t(0));
   for (const Waypoint& w : waypoints)
     if (w.kind == WaypointKind::inspect) inspected[g.index(w.cell)] = 1;
   CoverageCounts c;
@@ -206,6 +208,7 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   for (std::size_t n = 0; n < p.sequence.size(); ++n)
     count += p.connections[n].cells.size() + std::size_t(p.segments[std::size_t(p.sequence[n])].cells());
   p.waypoints.reserve(count);
+  detail::adviseHugePages(p.waypoints.data(), count * sizeof(Waypoint));
   if (p.start != p.connections.front().to)
     p.waypoints.push_back(makeWaypoint(assets, p.start, WaypointKind::connect, p.sequence.front()));
   for (std::size_t n = 0; n < p.sequence.size(); ++n) {

@@ -8,48 +8,76 @@
 #include <string>
 
 #include "climbcover/core/error.hpp"
+#include "large_buffer.hpp"
 
 namespace climbcover {
 namespace {
 
-// Free mask: traversable and farther than r from every non-traversable cell,
-// theta periodic. The rows are padded by r wrapped rows on each side so that
-// the distance transform sees the obstacles across the seam; the exact (Felzenszwalb)
-// Euclidean transform is linear in cells, unlike a dilation whose cost grows
-// with the element's area.
-std::vector<std::uint8_t> dilatedFree(const GridGeometry& g, const std::vector<std::uint8_t>& b, int r) {
+// Free mask: traversable and farther than r from every non-traversable cell
+// (the disk |d|^2 <= r^2), theta periodic. Exact and linear in cells, in
+// integers, in two separable passes:
+//   1. along i (periodic), per column: the distance v to the nearest
+//      obstacle in the same column, capped at r + 1 ("farther than r");
+//   2. along j, per row: a cell is blocked when some column j' holds an
+//      obstacle at v <= r rows with (j - j')^2 + v^2 <= r^2, i.e. when j
+//      lies in [j' - h(v), j' + h(v)], h(v) = floor(sqrt(r^2 - v^2)); one
+//      sweep each way covers the right and left halves of those intervals.
+// (OpenCV's "precise" distance transform is not used: it works in float and
+// misplaces the boundary by a cell once squared distances reach millions.)
+template <class Dist>
+void dilatedFreeWith(const GridGeometry& g, const std::vector<std::uint8_t>& b, int r,
+                     std::vector<std::uint8_t>& free) {
   const int rows = g.i_max, cols = g.j_max;
-  std::vector<std::uint8_t> free(g.cells(), 0);
-  bool any_obstacle = false;
-  for (std::uint8_t v : b) {
-    if (v == 0) {
-      any_obstacle = true;
-      break;
-    }
-  }
-  if (!any_obstacle) {
-    for (std::size_t k = 0; k < free.size(); ++k) free[k] = 1;
-    return free;
-  }
-  cv::Mat1b padded(rows + 2 * r, cols);
-  for (int p = 0; p < padded.rows; ++p) {
-    const int src = g.wrapRow(p - r);
-    std::memcpy(padded.ptr(p), &b[g.index(src, 0)], std::size_t(cols));
-  }
-  cv::Mat1f dist;
-  cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  // Squared distances are integers; 0.5 of slack absorbs the float rounding
-  // of their square roots, so the test is exactly |d|^2 > r^2.
-  const double limit = double(r) * double(r) + 0.5;
-  for (int i = 0; i < rows; ++i) {
-    const float* d = dist.ptr<float>(i + r);
-    const std::size_t row = g.index(i, 0);
+  const Dist cap = Dist(r + 1);
+  std::vector<Dist> v, run(std::size_t(cols), cap);
+  detail::assignLarge(v, g.cells(), cap);
+  // Pass 1, downwards then upwards, each primed with the r + 1 rows that
+  // precede row 0 (or follow the last row) across the seam.
+  const auto step = [&](int i, Dist* out) {
+    const std::uint8_t* br = &b[g.index(g.wrapRow(i), 0)];
     for (int j = 0; j < cols; ++j) {
-      const double dd = double(d[j]);
-      free[row + std::size_t(j)] = (b[row + std::size_t(j)] != 0 && dd * dd > limit) ? 1 : 0;
+      const Dist n = br[j] ? Dist(run[std::size_t(j)] < cap ? run[std::size_t(j)] + 1 : cap) : Dist(0);
+      run[std::size_t(j)] = n;
+      if (out && n < out[j]) out[j] = n;
+    }
+  };
+  for (int i = -(r + 1); i < 0; ++i) step(i, nullptr);
+  for (int i = 0; i < rows; ++i) step(i, &v[g.index(i, 0)]);
+  std::fill(run.begin(), run.end(), cap);
+  for (int i = rows + r; i >= rows; --i) step(i, nullptr);
+  for (int i = rows - 1; i >= 0; --i) step(i, &v[g.index(i, 0)]);
+
+  // Pass 2.
+  std::vector<int> half(std::size_t(r) + 1);
+  for (int d = 0; d <= r; ++d) {
+    int h = int(std::sqrt(double(r) * r - double(d) * d));
+    while (std::int64_t(h + 1) * (h + 1) + std::int64_t(d) * d <= std::int64_t(r) * r) ++h;
+    while (std::int64_t(h) * h + std::int64_t(d) * d > std::int64_t(r) * r) --h;
+    half[std::size_t(d)] = h;
+  }
+  detail::assignLarge(free, g.cells(), std::uint8_t(0));
+  for (int i = 0; i < rows; ++i) {
+    const Dist* vr = &v[g.index(i, 0)];
+    const std::uint8_t* br = &b[g.index(i, 0)];
+    std::uint8_t* fr = &free[g.index(i, 0)];
+    long reach = -1;
+    for (int j = 0; j < cols; ++j) {
+      if (vr[j] <= Dist(r)) reach = std::max(reach, long(j) + half[vr[j]]);
+      fr[j] = (br[j] != 0 && long(j) > reach) ? 1 : 0;
+    }
+    reach = cols;
+    for (int j = cols - 1; j >= 0; --j) {
+      if (vr[j] <= Dist(r)) reach = std::min(reach, long(j) - half[vr[j]]);
+      if (long(j) >= reach) fr[j] = 0;
     }
   }
-  return free;
+}
+
+void dilatedFree(const GridGeometry& g, const std::vector<std::uint8_t>& b, int r, std::vector<std::uint8_t>& free) {
+  if (r < 0xfffe)
+    dilatedFreeWith<std::uint16_t>(g, b, r, free);
+  else
+    dilatedFreeWith<std::uint32_t>(g, b, r, free);
 }
 
 int findRoot(std::vector<int>& parent, int x) {
@@ -65,11 +93,11 @@ int findRoot(std::vector<int>& parent, int x) {
 // labelling algorithm OpenCV picks). With `join_seam`, components touching
 // across the seam (row 0 against row i_max-1, 8-neighbourhood) are merged.
 // Returns n; fills `ids` (0 outside the mask) and, if given, cells per id.
-int components(const GridGeometry& g, const std::vector<std::uint8_t>& mask, bool join_seam,
-               std::vector<std::int32_t>& ids, std::vector<std::size_t>* sizes) {
-  ids.assign(g.cells(), 0);
+int components(const GridGeometry& g, const std::uint8_t* mask, bool join_seam, std::vector<std::int32_t>& ids,
+               std::vector<std::size_t>* sizes) {
+  detail::assignLarge(ids, g.cells(), std::int32_t(0));
   if (sizes) sizes->assign(1, 0);
-  cv::Mat1b m(g.i_max, g.j_max, const_cast<std::uint8_t*>(mask.data()));
+  cv::Mat1b m(g.i_max, g.j_max, const_cast<std::uint8_t*>(mask));
   cv::Mat1i labels(g.i_max, g.j_max, ids.data());  // OpenCV writes straight into `ids`
   const int n = cv::connectedComponents(m, labels, 8, CV_32S) - 1;
   if (n <= 0) return 0;
@@ -91,6 +119,7 @@ int components(const GridGeometry& g, const std::vector<std::uint8_t>& mask, boo
   }
   std::vector<std::int32_t> remap(std::size_t(n) + 1, 0);  // OpenCV label -> final id
   std::vector<std::int32_t> root_id(std::size_t(n) + 1, 0);
+  std::vector<std::size_t> count(std::size_t(n) + 1, 0);
   int next = 0;
   for (std::int32_t& v : ids) {
     if (v == 0) continue;
@@ -101,12 +130,9 @@ int components(const GridGeometry& g, const std::vector<std::uint8_t>& mask, boo
       r = id;
     }
     v = r;
+    ++count[std::size_t(r)];
   }
-  if (sizes) {
-    sizes->assign(std::size_t(next) + 1, 0);
-    for (std::int32_t v : ids) ++(*sizes)[std::size_t(v)];
-    (*sizes)[0] = 0;
-  }
+  if (sizes) sizes->assign(count.begin(), count.begin() + next + 1);
   return next;
 }
 
@@ -140,12 +166,13 @@ Traversability computeTraversability(const GridGeometry& geometry, std::vector<s
   t.delta_j = delta_j;
   for (auto& v : traversable) v = v != 0 ? 1 : 0;
   t.traversable = std::move(traversable);
-  t.free = dilatedFree(geometry, t.traversable, delta_j);
+  dilatedFree(geometry, t.traversable, delta_j, t.free);
 
-  std::vector<std::uint8_t> blocked(t.free.size());
-  for (std::size_t k = 0; k < blocked.size(); ++k) blocked[k] = t.free[k] ? 0 : 1;
-  t.obstacles = components(geometry, blocked, /*join_seam=*/true, t.obstacle, nullptr);
-  t.regions = components(geometry, t.free, /*join_seam=*/false, t.region, &t.region_cells);
+  std::vector<std::uint8_t> blocked;
+  detail::assignLarge(blocked, t.free.size(), std::uint8_t(0));
+  for (std::size_t k = 0; k < t.free.size(); ++k) blocked[k] = t.free[k] ? 0 : 1;
+  t.obstacles = components(geometry, blocked.data(), /*join_seam=*/true, t.obstacle, nullptr);
+  t.regions = components(geometry, t.free.data(), /*join_seam=*/false, t.region, &t.region_cells);
   return t;
 }
 
@@ -157,7 +184,8 @@ Traversability computeTraversability(const GridAssets& assets, int delta_j) {
   // One lookup per label id, not per cell.
   std::uint8_t traversable_id[256];
   for (int id = 0; id < 256; ++id) traversable_id[id] = assets.labels.traversable(LabelId(id)) ? 1 : 0;
-  std::vector<std::uint8_t> b(g.cells());
+  std::vector<std::uint8_t> b;
+  detail::assignLarge(b, g.cells(), std::uint8_t(0));
   for (std::size_t k = 0; k < b.size(); ++k) {
     b[k] = traversable_id[assets.label[k]];
     if (b[k] && !std::isfinite(assets.radius[k])) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <queue>
 
@@ -76,12 +77,14 @@ TEST(ConnectionPlanner, WeightFollowsGravity) {
   EXPECT_DOUBLE_EQ(a.stepCost({50, 0}, {51, 1}), a.weight(51) * std::sqrt(2.0));
 }
 
-TEST(ConnectionPlanner, CostsEqualDijkstraOnRandomGrids) {
+class CostsEqualDijkstra : public ::testing::TestWithParam<ConnectionPlanner::Heuristic> {};
+
+TEST_P(CostsEqualDijkstra, OnRandomGrids) {
   int pairs = 0, unreachable = 0;
   for (unsigned seed = 1; seed <= 12; ++seed) {
     const GridGeometry g = makeGeometry(24 + int(seed * 5 % 40), 20 + int(seed * 11 % 50));
     const auto free = randomMask(seed, g, 0.15 + 0.2 * (seed % 3));
-    ConnectionPlanner a(g, free);  // one planner for all queries: stamps are reused
+    ConnectionPlanner a(g, free, GetParam());  // one planner for all queries: stamps are reused
     std::mt19937 rng(seed);
     std::vector<CellIndex> cells;
     for (std::size_t k = 0; k < g.cells(); ++k)
@@ -111,6 +114,29 @@ TEST(ConnectionPlanner, CostsEqualDijkstraOnRandomGrids) {
   EXPECT_EQ(pairs, 360);
   EXPECT_GT(unreachable, 0);  // the dense grids must exercise the failure case
   EXPECT_LT(unreachable, pairs / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothHeuristics, CostsEqualDijkstra,
+                         ::testing::Values(ConnectionPlanner::Heuristic::euclidean, ConnectionPlanner::Heuristic::rows));
+
+TEST(ConnectionPlanner, RowBoundExpandsFewerNodes) {
+  // Same costs, less work: the row bound is what makes the connections of
+  // --order none affordable on large grids.
+  // The typical long connection of --order none: from the top of one
+  // column back to the bottom of the next, past an obstacle.
+  const GridGeometry g = makeGeometry(120, 200);
+  std::vector<std::uint8_t> free(g.cells(), 1);
+  for (int i = 40; i < 70; ++i)
+    for (int j = 95; j < 120; ++j) free[g.index(i, j)] = 0;
+  ConnectionPlanner euclid(g, free, ConnectionPlanner::Heuristic::euclidean), rows(g, free);
+  std::vector<CellIndex> p1, p2;
+  double c1 = 0, c2 = 0;
+  const CellIndex from{119, 100}, to{0, 110};
+  ASSERT_TRUE(euclid.connect(from, to, p1, c1));
+  ASSERT_TRUE(rows.connect(from, to, p2, c2));
+  EXPECT_NEAR(c1, c2, 1e-9);
+  EXPECT_LT(3 * rows.expanded(), euclid.expanded());
+  std::cout << "expanded: " << rows.expanded() << " (rows) vs " << euclid.expanded() << " (euclidean)\n";
 }
 
 TEST(ConnectionPlanner, NeverStepsAcrossTheSeam) {

@@ -63,6 +63,28 @@ std::vector<std::int32_t> bruteComponents(const GridGeometry& g, const std::vect
   return id;
 }
 
+// The same oracle for large grids: paints the disk around every obstacle
+// cell that has a traversable 4-neighbour (the nearest obstacle cell to any
+// outside cell is one of those).
+std::vector<std::uint8_t> paintedFree(const GridGeometry& g, const std::vector<std::uint8_t>& b, int r) {
+  std::vector<std::uint8_t> blocked(g.cells(), 0);
+  for (int i = 0; i < g.i_max; ++i)
+    for (int j = 0; j < g.j_max; ++j) {
+      if (b[g.index(i, j)]) continue;
+      blocked[g.index(i, j)] = 1;
+      const bool edge = (j > 0 && b[g.index(i, j - 1)]) || (j + 1 < g.j_max && b[g.index(i, j + 1)]) ||
+                        b[g.index(g.wrapRow(i - 1), j)] || b[g.index(g.wrapRow(i + 1), j)];
+      if (!edge) continue;
+      for (int di = -r; di <= r; ++di)
+        for (int dj = -r; dj <= r; ++dj)
+          if (di * di + dj * dj <= r * r && j + dj >= 0 && j + dj < g.j_max)
+            blocked[g.index(g.wrapRow(i + di), j + dj)] = 1;
+    }
+  std::vector<std::uint8_t> free(g.cells());
+  for (std::size_t k = 0; k < free.size(); ++k) free[k] = !blocked[k];
+  return free;
+}
+
 }  // namespace
 
 TEST(Traversability, NoObstacleLeavesEverythingFree) {
@@ -83,6 +105,41 @@ TEST(Traversability, DilationIsTheEuclideanDiskWrappedInTheta) {
       EXPECT_EQ(t.free, bruteFree(g, b, r)) << "seed " << seed << " r " << r;
     }
   }
+}
+
+TEST(Traversability, DilationIsExactAtLargeDistances) {
+  // A half-plane edge on a large grid: far from it the squared distances
+  // reach millions, where a float distance transform rounds the envelope of
+  // its parabolas and lets cells at exactly delta_j through. Cells at
+  // distance delta_j must be blocked and those beyond free, in every column.
+  const int r = 40;
+  GridAssets a = cylinder(1800, 3000);
+  paintRect(a, 100, 0, 300, 1500, label::kWing);  // rows 100..399, columns 0..1499
+  const Traversability t = computeTraversability(a, r);
+  int wrong = 0;
+  for (int j = 0; j < 1500 - r; ++j) {
+    wrong += t.isFree(399 + r, j) || !t.isFree(400 + r, j);
+    wrong += t.isFree(100 - r, j) || !t.isFree(100 - r - 1, j);
+  }
+  for (int i = 100; i < 400; ++i) wrong += t.isFree(i, 1499 + r) || !t.isFree(i, 1500 + r);
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(Traversability, DilationIsExactOnWideGrids) {
+  // Beyond 4096 columns the squared column index no longer fits a float's
+  // mantissa: a float distance transform (OpenCV's "precise" one) then picks
+  // the wrong parabola here and there and reports cells at exactly delta_j
+  // as farther (seen on a 1 cm wide-body grid). Random rectangles on a
+  // 5000-column grid, against the painted-disk oracle.
+  const int r = 40;
+  GridAssets a = cylinder(160, 5000);
+  std::mt19937 rng(4);
+  for (int n = 0; n < 24; ++n) {
+    const int i0 = int(rng() % 160), j0 = int(rng() % 5000), rows = 1 + int(rng() % 40), cols = 1 + int(rng() % 300);
+    paintRect(a, i0, j0, rows, cols, label::kHatch);
+  }
+  const Traversability t = computeTraversability(a, r);
+  EXPECT_EQ(t.free, paintedFree(a.geometry, t.traversable, r));
 }
 
 TEST(Traversability, ObstacleNearTheSeamBlocksBothSides) {

@@ -8,22 +8,41 @@
 // w = 1 + |cos theta(q_nei)| (cheap on the top and bottom of the fuselage,
 // where gravity loads the robot least) and the step length 1 or sqrt 2 in
 // index units. Heuristic (eq. 5): the Euclidean index distance to the
-// target, admissible and consistent because w >= 1. A node whose cost
+// target, admissible and consistent because w >= 1. That bound ignores the
+// weights, so with w up to 2 A* floods a wide ellipse around long
+// connections. By default the row bound replaces it: every row between the
+// cell and the target's row must be entered at least once at w(row) per
+// unit of length, and every column costs at least 1 more (sqrt 2 - 1 more
+// where one diagonal step enters a row and a column at once). It is
+// consistent and never below the Euclidean distance, so the path is optimal
+// for the same cost either way (the tests check both against Dijkstra); only
+// the work differs: about 10 times fewer expansions on the paper-size grid. A node whose cost
 // improves after it was expanded is expanded again, so the result is optimal
-// even where rounding makes the heuristic inconsistent by an ulp.
+// even where rounding makes a heuristic inconsistent by an ulp.
 // Ties in the open list go to the lower f, then the higher g (nearer the
 // target), then the lower cell index, so the path does not depend on the
 // heap's history.
 //
 // Performance: all per-cell arrays are allocated once; a search is stamped
 // with a generation number, so starting one costs nothing however large the
-// grid, and the heap's storage is reused across searches.
+// grid, and the heap's storage is reused across searches. The per-cell
+// search state (cost, stamp, parent: 16 bytes, one cache line per 4 cells)
+// starts as untouched zero pages, so memory is only faulted in where
+// searches go.
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "climbcover/core/grid.hpp"
+
+namespace climbcover::detail {
+template <class T>
+class LazyZeroArray;
+template <class Node, class Worse>
+class BucketQueue;
+}  // namespace climbcover::detail
 
 namespace climbcover {
 
@@ -37,8 +56,16 @@ struct ConnectingSegment {
 
 class ConnectionPlanner {
  public:
+  enum class Heuristic : std::uint8_t {
+    euclidean,  // the paper's eq. (5) as it stands
+    rows,       // max(euclidean, the row bound): same paths' cost, less work
+  };
   // `free` is row-major over `geometry` (nonzero = the robot may go there).
-  ConnectionPlanner(const GridGeometry& geometry, const std::vector<std::uint8_t>& free);
+  ConnectionPlanner(const GridGeometry& geometry, const std::vector<std::uint8_t>& free,
+                    Heuristic heuristic = Heuristic::rows);
+  ~ConnectionPlanner();
+  ConnectionPlanner(const ConnectionPlanner&) = delete;
+  ConnectionPlanner& operator=(const ConnectionPlanner&) = delete;
 
   // Optimal path from `from` to `to`: fills `between` with the cells
   // strictly between them and `cost` with its cost. Returns false (and leaves
@@ -56,17 +83,28 @@ class ConnectionPlanner {
  private:
   struct Node {
     double f, g;
-    std::uint32_t idx;
+    std::uint32_t idx;  // padded cell index
+    std::int32_t row;   // its padded row (saves a division per expansion)
   };
+  // Pop order: lower f, then higher g (nearer the target), then lower index.
+  struct Worse {
+    bool operator()(const Node& a, const Node& b) const;
+  };
+  using OpenList = detail::BucketQueue<Node, Worse>;
   GridGeometry geometry_;
+  Heuristic heuristic_;
   std::size_t width_ = 0;                // j_max + 2: a blocked border ring saves bounds checks
   std::vector<std::uint8_t> passable_;   // padded free mask
   std::vector<double> weight_;           // per padded row
-  std::vector<double> g_;                // per padded cell, valid where stamp_ == generation_
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint8_t> parent_dir_;  // index into the 8 moves
+  std::vector<double> row_prefix_;       // row_prefix_[r] = sum of weight_ over padded rows < r
+  struct CellState {
+    double g;              // cost from the source, valid when stamp == generation_
+    std::uint32_t stamp;   // generation of the search that last wrote g
+    std::uint8_t parent;   // index of the move that reached the cell
+  };
+  std::unique_ptr<detail::LazyZeroArray<CellState>> state_;  // per padded cell
   std::uint32_t generation_ = 0;
-  std::vector<Node> heap_;
+  std::unique_ptr<OpenList> open_;
   std::vector<std::uint32_t> trace_;
   std::ptrdiff_t offset_[8];
   std::size_t expanded_ = 0;

@@ -1,0 +1,58 @@
+// Large per-cell arrays and the cost of first touching memory.
+//
+// On the project's virtual machines a first-touch page fault costs about
+// 20 us per 4 KiB page (measured: 1.2 s to touch 200 MB), so at ten million
+// cells the page faults of the plan's grids would cost more than all of its
+// computation. Transparent huge pages (enabled as "madvise" there) cut that
+// to about 40 ms per 200 MB, but only for memory that asks for them before
+// it is touched. These helpers allocate such arrays untouched, advise them,
+// and only then fill them. They are a no-op on small arrays and on systems
+// without madvise.
+#pragma once
+#include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <vector>
+
+namespace climbcover::detail {
+
+// Asks for huge pages on the whole 2 MiB-aligned pages inside [p, p + bytes).
+void adviseHugePages(void* p, std::size_t bytes);
+
+// v = n copies of `value`, with the storage advised before it is filled.
+template <class T>
+void assignLarge(std::vector<T>& v, std::size_t n, const T& value) {
+  std::vector<T>().swap(v);
+  v.reserve(n);  // a fresh block from the allocator, not yet touched
+  adviseHugePages(v.data(), n * sizeof(T));
+  v.assign(n, value);
+}
+
+// A zero-filled array whose pages are only faulted in where it is used:
+// calloc of a large block maps fresh zero pages without writing them.
+// For state that a search touches in one region of a large grid.
+template <class T>
+class LazyZeroArray {
+ public:
+  LazyZeroArray() = default;
+  explicit LazyZeroArray(std::size_t n) : n_(n), p_(static_cast<T*>(std::calloc(n == 0 ? 1 : n, sizeof(T)))) {
+    if (!p_) throw std::bad_alloc();
+    adviseHugePages(p_.get(), n * sizeof(T));
+  }
+  T& operator[](std::size_t k) { return p_.get()[k]; }
+  const T& operator[](std::size_t k) const { return p_.get()[k]; }
+  std::size_t size() const { return n_; }
+  void clear() {  // back to all zeros (touches every page)
+    for (std::size_t k = 0; k < n_; ++k) p_.get()[k] = T{};
+  }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::size_t n_ = 0;
+  std::unique_ptr<T, Free> p_;
+};
+
+}  // namespace climbcover::detail
