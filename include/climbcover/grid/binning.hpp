@@ -1,0 +1,35 @@
+// A labelled cloud binned into grid cells: the sample source of the paper's
+// rule (P_f = the points whose theta and axial coordinate fall in cell f).
+//
+// Binning is a two-pass counting sort by cell index: one histogram, one
+// prefix sum, one stable scatter. The scatter writes each point's sample
+// (radius, label, normal) straight into its cell's slot, so that reducing a
+// cell later reads one contiguous block instead of chasing point indices
+// across the cloud (a cache miss per point on clouds of tens of millions of
+// points, in whatever order the file had). Cost: 20 bytes per point and 8
+// per cell, no per-cell allocation. The scatter keeps the cloud's order
+// within a cell, so the result is deterministic.
+#pragma once
+#include <cstddef>
+
+#include "climbcover/core/cloud.hpp"
+#include "climbcover/core/frame.hpp"
+#include "climbcover/core/grid.hpp"
+#include "climbcover/grid/samples.hpp"
+
+namespace climbcover {
+
+struct BinnedCloud {
+  PackedSamples samples;           // geometry.cells() cells
+  std::size_t points_outside = 0;  // axial coordinate outside [z_lo, z_hi], or not finite
+};
+
+// Points whose axial coordinate lies outside [z_lo, z_hi] (or that are not
+// finite) are left out and counted. A point at z_hi exactly, where the grid
+// may end, goes to the last column. Normals are the cloud's when it has
+// them, zero otherwise. Throws InputError when the cloud's labels do not
+// match its points, or when the grid has 2^32 cells or more.
+BinnedCloud binCloud(const LabelledCloud& cloud, const CylFrame& frame, const GridGeometry& geometry, double z_lo,
+                     double z_hi);
+
+}  // namespace climbcover

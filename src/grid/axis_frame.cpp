@@ -1,0 +1,191 @@
+#include "climbcover/grid/axis_frame.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "climbcover/core/error.hpp"
+
+namespace climbcover {
+namespace {
+
+const char* kAxisOption = "--axis";
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Strict number parse: the whole token must be a finite number.
+bool parseNumber(const std::string& token, double& out) {
+  if (token.empty()) return false;
+  std::size_t used = 0;
+  try {
+    out = std::stod(token, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == token.size() && std::isfinite(out);
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+struct BodyMoments {
+  std::size_t count = 0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+
+// Two passes (mean, then centred second moments) so that a cloud far from
+// the coordinate origin keeps its covariance accurate in double.
+BodyMoments bodyMoments(const LabelledCloud& cloud, const std::array<bool, 256>& body) {
+  BodyMoments m;
+  for (std::size_t k = 0; k < cloud.size(); ++k)
+    if (body[cloud.labels[k]]) {
+      m.centroid += cloud.points[k].cast<double>();
+      ++m.count;
+    }
+  if (m.count == 0) return m;
+  m.centroid /= double(m.count);
+  for (std::size_t k = 0; k < cloud.size(); ++k)
+    if (body[cloud.labels[k]]) {
+      const Eigen::Vector3d d = cloud.points[k].cast<double>() - m.centroid;
+      m.covariance.noalias() += d * d.transpose();
+    }
+  m.covariance /= double(m.count);
+  return m;
+}
+
+// Nose to tail: the nose-labelled points at the low axial end. Without a nose,
+// fall back to a fixed convention (largest-magnitude component positive),
+// which is deterministic but, unlike the nose rule, not invariant under a
+// rotation of the cloud.
+Eigen::Vector3d orientAxis(Eigen::Vector3d axis, const LabelledCloud& cloud, const LabelTable& labels,
+                           const Eigen::Vector3d& centroid) {
+  const LabelInfo* nose = labels.find("nose");
+  if (nose) {
+    double along = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < cloud.size(); ++k)
+      if (cloud.labels[k] == nose->id) {
+        along += axis.dot(cloud.points[k].cast<double>() - centroid);
+        ++n;
+      }
+    if (n > 0 && along != 0) return along > 0 ? Eigen::Vector3d(-axis) : axis;
+  }
+  Eigen::Index largest = 0;
+  axis.cwiseAbs().maxCoeff(&largest);
+  return axis[largest] < 0 ? Eigen::Vector3d(-axis) : axis;
+}
+
+Eigen::Vector3d defaultUp(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d a = axis.cwiseAbs();
+  const bool along_y = a.y() > a.x() && a.y() > a.z();
+  return along_y ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+}
+
+}  // namespace
+
+AxisSpec AxisSpec::fromVector(const Eigen::Vector3d& v) {
+  if (!v.allFinite() || !(v.norm() > 0))
+    throw InputError(kAxisOption, "the axis vector must be finite and non-zero");
+  AxisSpec s;
+  s.choice = AxisChoice::kVector;
+  s.vector = v.normalized();
+  return s;
+}
+
+AxisSpec AxisSpec::parse(const std::string& raw) {
+  const std::string text = lower(trim(raw));
+  struct Named {
+    const char* name;
+    AxisChoice choice;
+    Eigen::Vector3d v;
+  };
+  const Named named[] = {
+      {"x", AxisChoice::kPlusX, Eigen::Vector3d::UnitX()},  {"+x", AxisChoice::kPlusX, Eigen::Vector3d::UnitX()},
+      {"-x", AxisChoice::kMinusX, -Eigen::Vector3d::UnitX()}, {"y", AxisChoice::kPlusY, Eigen::Vector3d::UnitY()},
+      {"+y", AxisChoice::kPlusY, Eigen::Vector3d::UnitY()},  {"-y", AxisChoice::kMinusY, -Eigen::Vector3d::UnitY()},
+      {"z", AxisChoice::kPlusZ, Eigen::Vector3d::UnitZ()},  {"+z", AxisChoice::kPlusZ, Eigen::Vector3d::UnitZ()},
+      {"-z", AxisChoice::kMinusZ, -Eigen::Vector3d::UnitZ()},
+  };
+  if (text == "auto") return AxisSpec{};
+  for (const auto& n : named)
+    if (text == n.name) return AxisSpec{n.choice, n.v};
+
+  // "ax,ay,az"
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) parts.push_back(trim(part));
+  Eigen::Vector3d v;
+  if (parts.size() == 3 && parseNumber(parts[0], v.x()) && parseNumber(parts[1], v.y()) &&
+      parseNumber(parts[2], v.z()))
+    return fromVector(v);
+  throw InputError(kAxisOption, "'" + raw + "' is not auto, x, +x, -x, y, +y, -y, z, +z, -z or a vector ax,ay,az");
+}
+
+std::string AxisSpec::name() const {
+  switch (choice) {
+    case AxisChoice::kAuto: return "auto";
+    case AxisChoice::kPlusX: return "+x";
+    case AxisChoice::kMinusX: return "-x";
+    case AxisChoice::kPlusY: return "+y";
+    case AxisChoice::kMinusY: return "-y";
+    case AxisChoice::kPlusZ: return "+z";
+    case AxisChoice::kMinusZ: return "-z";
+    case AxisChoice::kVector: break;
+  }
+  std::ostringstream os;
+  os.precision(17);
+  os << vector.x() << ',' << vector.y() << ',' << vector.z();
+  return os.str();
+}
+
+std::array<bool, 256> bodyLabels(const LabelledCloud& cloud, const LabelTable& labels) {
+  std::array<bool, 256> present{};
+  for (LabelId l : cloud.labels) present[l] = true;
+  std::array<bool, 256> body{};
+  const LabelInfo* fuselage = labels.find("fuselage");
+  if (fuselage && present[fuselage->id]) {
+    body[fuselage->id] = true;
+    return body;
+  }
+  for (const auto& info : labels.all())
+    if (info.traversable && present[info.id]) body[info.id] = true;
+  return body;
+}
+
+CylFrame chooseFrame(const LabelledCloud& cloud, const LabelTable& labels, const FrameSettings& settings) {
+  const bool need_body = settings.axis.choice == AxisChoice::kAuto || !settings.origin;
+  BodyMoments m;
+  if (need_body) {
+    m = bodyMoments(cloud, bodyLabels(cloud, labels));
+    if (m.count == 0) throw InputError("no fuselage-labelled points (nor any traversable-labelled point) in the cloud");
+  }
+
+  Eigen::Vector3d axis = settings.axis.vector;
+  if (settings.axis.choice == AxisChoice::kAuto) {
+    // The fuselage is long and thin, so its largest variance is along its axis.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m.covariance);
+    axis = orientAxis(eig.eigenvectors().col(2).normalized(), cloud, labels, m.centroid);
+  }
+  const Eigen::Vector3d origin = settings.origin ? *settings.origin : m.centroid;
+  const Eigen::Vector3d up = settings.up ? *settings.up : defaultUp(axis);
+  if (!origin.allFinite()) throw InputError("--origin", "must be a finite point");
+  if (!up.allFinite()) throw InputError("--up", "must be a finite vector");
+  try {
+    return CylFrame(origin, axis, up);
+  } catch (const std::invalid_argument&) {
+    throw InputError("--up", "is zero or parallel to the axis (" + AxisSpec::fromVector(axis).name() + ")");
+  }
+}
+
+}  // namespace climbcover

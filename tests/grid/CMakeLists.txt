@@ -1,0 +1,11 @@
+climbcover_test(test_grid
+  SOURCES
+    axis_frame_test.cpp
+    cell_reduce_test.cpp
+    samples_test.cpp
+    binning_test.cpp
+    surface_reduce_test.cpp
+    enclosure_test.cpp
+    holes_test.cpp
+    unfold_test.cpp
+  LIBS climbcover_grid)

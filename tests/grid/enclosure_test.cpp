@@ -1,0 +1,162 @@
+#include "climbcover/grid/enclosure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace climbcover;
+
+namespace {
+
+// A grid drawn as text, one string per row (theta), one character per column:
+// '.' fuselage, 'W' wing, 'F' rear stabilizer, 'H' hatch, ' ' empty.
+GridAssets draw(const std::vector<std::string>& rows) {
+  GridGeometry g;
+  g.i_max = int(rows.size());
+  g.j_max = int(rows[0].size());
+  g.dtheta = 2 * M_PI / g.i_max;
+  g.dz = 0.24;
+  g.theta_min = -M_PI;
+  GridAssets a;
+  a.resize(g);
+  for (int i = 0; i < g.i_max; ++i)
+    for (int j = 0; j < g.j_max; ++j) {
+      const char ch = rows[std::size_t(i)][std::size_t(j)];
+      const LabelId l = ch == '.'   ? label::kFuselage
+                        : ch == 'W' ? label::kWing
+                        : ch == 'F' ? label::kRearStabilizer
+                        : ch == 'H' ? label::kHatch
+                                    : label::kEmpty;
+      a.label[g.index(i, j)] = l;
+      if (l != label::kEmpty) a.radius[g.index(i, j)] = 3.0f;
+    }
+  return a;
+}
+
+std::vector<std::string> text(const GridAssets& a) {
+  std::vector<std::string> rows;
+  for (int i = 0; i < a.geometry.i_max; ++i) {
+    std::string r;
+    for (int j = 0; j < a.geometry.j_max; ++j) {
+      const LabelId l = a.label[a.geometry.index(i, j)];
+      r += l == label::kFuselage ? '.' : l == label::kWing ? 'W' : l == label::kRearStabilizer ? 'F' : l == label::kHatch ? 'H' : ' ';
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(FillEnclosed, SkinInsideAWingRootOutlineBecomesWing) {
+  GridAssets a = draw({
+      "..........",
+      "..WWWWW...",
+      "..W...W...",
+      "..W. .W...",  // an empty cell inside too: no skin under the root
+      "..WWWWW...",
+      "..........",
+  });
+  const EnclosureReport r = fillEnclosed(a);
+  EXPECT_EQ(r.cells_filled, 6u);
+  EXPECT_EQ(text(a), (std::vector<std::string>{
+                         "..........",
+                         "..WWWWW...",
+                         "..WWWWW...",
+                         "..WWWWW...",
+                         "..WWWWW...",
+                         "..........",
+                     }));
+  // Skin radius is kept, the empty cell stays without surface for fillHoles.
+  EXPECT_EQ(a.radius[a.geometry.index(2, 3)], 3.0f);
+  EXPECT_TRUE(std::isnan(a.radius[a.geometry.index(3, 4)]));
+}
+
+TEST(FillEnclosed, OutlineAcrossTheSeamIsClosed) {
+  // Rows 0 and 5 touch: the outline runs over the seam.
+  GridAssets a = draw({
+      "..W..W....",
+      "..WWWW....",
+      "..........",
+      "..........",
+      "..WWWW....",
+      "..W..W....",
+  });
+  EXPECT_EQ(fillEnclosed(a).cells_filled, 4u);
+  EXPECT_EQ(text(a)[0], "..WWWW....");
+  EXPECT_EQ(text(a)[5], "..WWWW....");
+  EXPECT_EQ(text(a)[2], "..........");
+}
+
+TEST(FillEnclosed, DiagonalOutlineDoesNotLeak) {
+  // An 8-connected diamond: the 4-connected complement cannot slip through
+  // its diagonal steps.
+  GridAssets a = draw({
+      "..........",
+      "....W.....",
+      "...W.W....",
+      "..W...W...",
+      "...W.W....",
+      "....W.....",
+      "..........",
+  });
+  EXPECT_EQ(fillEnclosed(a).cells_filled, 5u);
+  EXPECT_EQ(text(a)[3], "..WWWWW...");
+}
+
+TEST(FillEnclosed, OpenOutlinesAndAxialEndsAreNotFilled) {
+  // A gap in the outline, and a U open onto the grid's first column.
+  GridAssets a = draw({
+      "..........",
+      "WWW..WWWW.",
+      "..W..W..W.",
+      "WWW..W..W.",
+      ".....WW.W.",
+      "..........",
+  });
+  const std::vector<std::string> before = text(a);
+  EXPECT_EQ(fillEnclosed(a).cells_filled, 0u);
+  EXPECT_EQ(text(a), before);
+}
+
+TEST(FillEnclosed, OnlyAttachedLabelsEncloseAndEachOnItsOwn) {
+  GridAssets a = draw({
+      "..........",
+      ".HHH.FFF..",
+      ".H.H.F.F..",
+      ".HHH.FFF..",
+      "..........",
+      "..........",
+  });
+  EXPECT_EQ(fillEnclosed(a).cells_filled, 1u);
+  EXPECT_EQ(text(a)[2], ".H.H.FFF..");  // a hatch is skin: it encloses nothing
+}
+
+TEST(FillEnclosed, NestedOutlinesTakeTheOuterPart) {
+  // A fin outline inside a wing outline, then the other way round: the outer
+  // part covers the inner one whichever has the smaller id.
+  GridAssets a = draw({
+      "..........",
+      ".WWWWWWW..",
+      ".W.FFF.W..",
+      ".W.F.F.W..",
+      ".W.FFF.W..",
+      ".WWWWWWW..",
+      "..........",
+  });
+  EXPECT_EQ(fillEnclosed(a).cells_filled, 1u + 15u);  // the fin fills its centre, then the wing its interior
+  for (int i = 1; i <= 5; ++i) EXPECT_EQ(text(a)[std::size_t(i)], ".WWWWWWW..") << i;
+  GridAssets b = draw({
+      "..........",
+      ".FFFFFFF..",
+      ".F.WWW.F..",
+      ".F.W.W.F..",
+      ".F.WWW.F..",
+      ".FFFFFFF..",
+      "..........",
+  });
+  fillEnclosed(b);
+  for (int i = 1; i <= 5; ++i) EXPECT_EQ(text(b)[std::size_t(i)], ".FFFFFFF..") << i;
+}
