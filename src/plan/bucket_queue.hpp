@@ -3,16 +3,19 @@
 //
 // A* with a consistent heuristic pops f in non-decreasing order, so the
 // queue splits the f axis into buckets of fixed width: only the bucket being
-// drained is a heap; later buckets are plain arrays, heapified when reached.
-// The pop order is exactly the single heap's (same comparator, same ties),
-// but each pop costs the log of one bucket's size instead of the whole open
-// list's, which on large grids (open lists of 10^5 nodes, a cache miss per
-// heap level) is most of the search time. A node whose f falls below the
-// current bucket (an inconsistency by rounding) goes into the current heap.
-// Storage is kept between searches: no allocation per search once warm.
+// drained is a heap; a later bucket is a linked list of nodes in one shared
+// pool, turned into the heap when it is reached. The pop order is exactly
+// the single heap's (same comparator, same ties), but each pop costs the log
+// of one bucket's size instead of the whole open list's, which on large
+// grids (open lists of 10^5 nodes, a cache miss per heap level) was most of
+// the search time. A node whose f falls below the current bucket (an
+// inconsistency by rounding) goes into the current heap.
+// Storage (pool, heap, bucket heads) is kept between searches: once warm, a
+// search allocates nothing.
 #pragma once
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace climbcover::detail {
@@ -23,7 +26,9 @@ class BucketQueue {
   explicit BucketQueue(double width) : inv_width_(1.0 / width) {}
 
   void reset(double base_f) {
-    for (std::size_t b = 0; b < used_; ++b) buckets_[b].clear();
+    std::fill(head_.begin(), head_.begin() + std::ptrdiff_t(used_), kNone);
+    pool_.clear();
+    heap_.clear();
     base_ = base_f;
     current_ = 0;
     used_ = 0;
@@ -31,28 +36,29 @@ class BucketQueue {
 
   void push(const Node& n) {
     const double x = (n.f - base_) * inv_width_;
-    std::size_t b = x > 0 ? (x < double(kMaxBuckets - 1) ? std::size_t(x) : kMaxBuckets - 1) : 0;
+    const std::size_t b = x > 0 ? (x < double(kMaxBuckets - 1) ? std::size_t(x) : kMaxBuckets - 1) : 0;
     if (b <= current_) {
-      if (used_ <= current_) grow(current_);
-      std::vector<Node>& h = buckets_[current_];
-      h.push_back(n);
-      std::push_heap(h.begin(), h.end(), Worse{});
+      heap_.push_back(n);
+      std::push_heap(heap_.begin(), heap_.end(), Worse{});
       return;
     }
-    grow(b);
-    buckets_[b].push_back(n);
+    if (b >= head_.size()) head_.resize(std::max(b + 1, 2 * head_.size()), kNone);
+    if (b >= used_) used_ = b + 1;
+    pool_.push_back({n, head_[b]});
+    head_[b] = std::uint32_t(pool_.size() - 1);
   }
 
   // Removes the minimum into `out`; false when empty.
   bool pop(Node& out) {
-    while (current_ < used_ && buckets_[current_].empty()) {
-      if (++current_ < used_) std::make_heap(buckets_[current_].begin(), buckets_[current_].end(), Worse{});
+    while (heap_.empty()) {
+      if (++current_ >= used_) return false;
+      for (std::uint32_t k = head_[current_]; k != kNone; k = pool_[k].next) heap_.push_back(pool_[k].node);
+      head_[current_] = kNone;
+      std::make_heap(heap_.begin(), heap_.end(), Worse{});
     }
-    if (current_ >= used_) return false;
-    std::vector<Node>& h = buckets_[current_];
-    std::pop_heap(h.begin(), h.end(), Worse{});
-    out = h.back();
-    h.pop_back();
+    std::pop_heap(heap_.begin(), heap_.end(), Worse{});
+    out = heap_.back();
+    heap_.pop_back();
     return true;
   }
 
@@ -60,15 +66,17 @@ class BucketQueue {
   // Bounds the bucket array on pathological grids (a maze with paths of
   // millions of cells): everything beyond shares the last bucket, which
   // only costs heap work there.
-  static constexpr std::size_t kMaxBuckets = std::size_t(1) << 20;
+  static constexpr std::size_t kMaxBuckets = std::size_t(1) << 22;
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  struct Link {
+    Node node;
+    std::uint32_t next;
+  };
 
-  void grow(std::size_t b) {
-    if (b >= buckets_.size()) buckets_.resize(b + 1);
-    if (b >= used_) used_ = b + 1;
-  }
-
-  std::vector<std::vector<Node>> buckets_;
-  std::size_t current_ = 0, used_ = 0;  // buckets [0, used_) may hold nodes
+  std::vector<Node> heap_;           // the current bucket
+  std::vector<Link> pool_;           // nodes of later buckets, as linked lists
+  std::vector<std::uint32_t> head_;  // first pool entry per bucket
+  std::size_t current_ = 0, used_ = 0;
   double base_ = 0, inv_width_;
 };
 

@@ -29,17 +29,17 @@ ConnectionPlanner::ConnectionPlanner(const GridGeometry& geometry, const std::ve
   const std::size_t height = std::size_t(geometry.i_max) + 2;
   if (height * width_ >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("ConnectionPlanner: grid too large for 32-bit cell indices");
-  detail::assignLarge(passable_, height * width_, std::uint8_t(0));
+  state_ = std::make_unique<detail::LazyZeroArray<CellState>>(height * width_);
+  detail::LazyZeroArray<CellState>& state = *state_;
   for (int i = 0; i < geometry.i_max; ++i) {
     const std::uint8_t* src = &free[geometry.index(i, 0)];
-    std::uint8_t* dst = &passable_[(std::size_t(i) + 1) * width_ + 1];
-    for (int j = 0; j < geometry.j_max; ++j) dst[j] = src[j] ? 1 : 0;
+    const std::size_t row = (std::size_t(i) + 1) * width_ + 1;
+    for (int j = 0; j < geometry.j_max; ++j) state[row + std::size_t(j)].passable = src[j] ? 1 : 0;
   }
   weight_.assign(height, 0.0);
   for (int i = 0; i < geometry.i_max; ++i) weight_[std::size_t(i) + 1] = 1.0 + std::fabs(std::cos(geometry.theta(i)));
   row_prefix_.assign(height + 1, 0.0);
   for (std::size_t r = 0; r < height; ++r) row_prefix_[r + 1] = row_prefix_[r] + weight_[r];
-  state_ = std::make_unique<detail::LazyZeroArray<CellState>>(height * width_);
   for (int k = 0; k < 8; ++k) offset_[k] = std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width_) + kDj[k];
   open_ = std::make_unique<OpenList>(kBucketWidth);
   trace_.reserve(1024);
@@ -62,14 +62,14 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
   between.clear();
   cost = 0;
   expanded_ = 0;
-  if (!geometry_.inside(from.i, from.j) || !geometry_.inside(to.i, to.j) || !passable_[padded(from)] ||
-      !passable_[padded(to)])
+  if (!geometry_.inside(from.i, from.j) || !geometry_.inside(to.i, to.j) || !(*state_)[padded(from)].passable ||
+      !(*state_)[padded(to)].passable)
     throw std::invalid_argument("ConnectionPlanner: both ends must be free cells");
   if (from == to) return true;
 
   detail::LazyZeroArray<CellState>& state = *state_;
-  if (++generation_ == 0) {  // 2^32 searches: restart the stamps once
-    state.clear();
+  if (++generation_ == 0) {  // after 2^32 searches the stamps restart once
+    for (std::size_t k = 0; k < state.size(); ++k) state[k].stamp = 0;
     generation_ = 1;
   }
   const std::uint32_t gen = generation_;
@@ -93,7 +93,9 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
   OpenList& open = *open_;
   const double h0 = heuristic(from.i + 1, from.j + 1);
   open.reset(h0);
-  state[source] = {0.0, gen, kNoParent};
+  state[source].g = 0.0;
+  state[source].stamp = gen;
+  state[source].parent = kNoParent;
   open.push({h0, 0.0, source, from.i + 1});
   bool found = false;
   Node n{};
@@ -107,12 +109,14 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
     const int row = n.row, col = int(n.idx - std::size_t(row) * width_);
     for (int k = 0; k < 8; ++k) {
       const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
-      if (!passable_[nb]) continue;
+      CellState& c = state[nb];
+      if (!c.passable) continue;
       const int nr = row + kDi[k];
       const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];
-      CellState& c = state[nb];
       if (c.stamp == gen && gn >= c.g) continue;
-      c = {gn, gen, std::uint8_t(k)};
+      c.g = gn;
+      c.stamp = gen;
+      c.parent = std::uint8_t(k);
       open.push({gn + heuristic(nr, col + kDj[k]), gn, nb, nr});
     }
   }

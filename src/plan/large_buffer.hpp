@@ -29,9 +29,9 @@ void assignLarge(std::vector<T>& v, std::size_t n, const T& value) {
   v.assign(n, value);
 }
 
-// A zero-filled array whose pages are only faulted in where it is used:
-// calloc of a large block maps fresh zero pages without writing them.
-// For state that a search touches in one region of a large grid.
+// A zero-filled array of trivial T, advised before it is first touched:
+// calloc of a large block maps fresh zero pages without writing them, so
+// pages are only faulted in (as huge pages) where the array is used.
 template <class T>
 class LazyZeroArray {
  public:
@@ -43,9 +43,6 @@ class LazyZeroArray {
   T& operator[](std::size_t k) { return p_.get()[k]; }
   const T& operator[](std::size_t k) const { return p_.get()[k]; }
   std::size_t size() const { return n_; }
-  void clear() {  // back to all zeros (touches every page)
-    for (std::size_t k = 0; k < n_; ++k) p_.get()[k] = T{};
-  }
 
  private:
   struct Free {

@@ -16,19 +16,21 @@
 // where one diagonal step enters a row and a column at once). It is
 // consistent and never below the Euclidean distance, so the path is optimal
 // for the same cost either way (the tests check both against Dijkstra); only
-// the work differs: about 10 times fewer expansions on the paper-size grid. A node whose cost
-// improves after it was expanded is expanded again, so the result is optimal
-// even where rounding makes a heuristic inconsistent by an ulp.
+// the work differs: about 10 times fewer expansions on the paper-size grid.
+// A node whose cost improves after it was expanded is expanded again, so the
+// result is optimal even where rounding makes a heuristic inconsistent by an
+// ulp.
 // Ties in the open list go to the lower f, then the higher g (nearer the
 // target), then the lower cell index, so the path does not depend on the
 // heap's history.
 //
 // Performance: all per-cell arrays are allocated once; a search is stamped
 // with a generation number, so starting one costs nothing however large the
-// grid, and the heap's storage is reused across searches. The per-cell
-// search state (cost, stamp, parent: 16 bytes, one cache line per 4 cells)
-// starts as untouched zero pages, so memory is only faulted in where
-// searches go.
+// grid, and the open list (bucket_queue.hpp: exact order, small heaps) keeps
+// its storage across searches. The per-cell
+// search state (cost, stamp, parent and the free mask itself: 16 bytes, one
+// cache line per 4 cells, so a neighbour costs one memory access) is written
+// once per planner and then only stamped.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -94,13 +96,13 @@ class ConnectionPlanner {
   GridGeometry geometry_;
   Heuristic heuristic_;
   std::size_t width_ = 0;                // j_max + 2: a blocked border ring saves bounds checks
-  std::vector<std::uint8_t> passable_;   // padded free mask
   std::vector<double> weight_;           // per padded row
   std::vector<double> row_prefix_;       // row_prefix_[r] = sum of weight_ over padded rows < r
   struct CellState {
     double g;              // cost from the source, valid when stamp == generation_
     std::uint32_t stamp;   // generation of the search that last wrote g
     std::uint8_t parent;   // index of the move that reached the cell
+    std::uint8_t passable; // the free mask (0 on the border ring), beside the state it gates
   };
   std::unique_ptr<detail::LazyZeroArray<CellState>> state_;  // per padded cell
   std::uint32_t generation_ = 0;
