@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <set>
@@ -15,6 +16,10 @@
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/grid/axis_frame.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace climbcover;
 
@@ -447,4 +452,26 @@ TEST(Unfold, ExactModeEntryPointSharesThePostProcessing) {
   EXPECT_EQ(r.report.cells_per_label[label::kFuselage], g.cells());
   EXPECT_NEAR(radiusAt(r.grid, 7, 2), kR, 1e-6);
   EXPECT_EQ(r.grid.frame.ez(), kZ.ez());
+}
+
+TEST(Unfold, SameResultOnAnyNumberOfThreads) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#else
+  LabelledCloud c = cylinder(kZ, 0, [](int i, int j) { return (i * 7 + j * 3) % 11 != 0; });  // some holes
+  box(c, kZ, {-8, -0.8, 3.0}, {8, 0.8, 5.0}, 0.03, label::kWing);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const UnfoldResult one = run(c, kZ);
+  omp_set_num_threads(4);
+  const UnfoldResult four = run(c, kZ);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.grid.label, four.grid.label);
+  ASSERT_EQ(one.grid.radius.size(), four.grid.radius.size());
+  EXPECT_EQ(0, std::memcmp(one.grid.radius.data(), four.grid.radius.data(), one.grid.radius.size() * sizeof(float)));
+  EXPECT_EQ(one.grid.normal, four.grid.normal);
+  EXPECT_EQ(one.report.points_off_skin, four.report.points_off_skin);
+  EXPECT_EQ(one.report.holes_filled, four.report.holes_filled);
+  EXPECT_GT(one.report.holes_filled, 0u);
+#endif
 }
