@@ -1,0 +1,13 @@
+// Fixed-decimal numbers for the text outputs (path.csv, path.ply): the same
+// value always gives the same characters, whatever the locale, and -0 is
+// written as 0, so identical plans give byte-identical files.
+#pragma once
+#include <string>
+
+namespace climbcover::io {
+
+// Appends `value` with exactly `decimals` digits after the point.
+void appendFixed(std::string& out, double value, int decimals);
+std::string fixed(double value, int decimals);
+
+}  // namespace climbcover::io

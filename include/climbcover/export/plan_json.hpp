@@ -1,0 +1,38 @@
+// plan.json (plan output version 1): the plan's settings and statistics.
+//
+//   {"format": "climbcover-plan", "version": 1, "order", "delta_j",
+//    "sensor_width", "start": {"i", "j"}, "areas", "segments",
+//    "inspection_cells", "connecting_cells", "inspection_length_m",
+//    "connecting_length_m", "path_length_m",
+//    "coverage": {"free_cells", "covered_free_cells", "traversable_cells",
+//                 "covered_traversable_cells"},
+//    "unreachable_cells",
+//    "unreachable_segments": [{"segment", "j", "i_first", "i_last", "cells",
+//                              "axial_m", "theta_first_rad", "theta_last_rad"}...],
+//    "timings_ms": {"grids", "sampling", "ordering", "connecting",
+//                   "projection", "total"}}
+//
+// Determinism: the same inputs must give byte-identical files, and the
+// timings are the only value that changes from run to run. So "timings_ms"
+// is written only when asked for (`plan --timings`); without it the file
+// depends on the inputs alone. Keys keep this order; the text is indented
+// by 2 and ends with a newline.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "climbcover/plan/planner.hpp"
+
+namespace climbcover::io {
+
+inline constexpr const char* kPlanFormat = "climbcover-plan";
+inline constexpr int kPlanVersion = 1;
+
+struct PlanJsonOptions {
+  bool timings = false;  // add "timings_ms" (makes the file differ between runs)
+};
+
+nlohmann::ordered_json planJson(const GridGeometry& geometry, const Plan& plan, const PlanJsonOptions& options = {});
+std::string planJsonText(const GridGeometry& geometry, const Plan& plan, const PlanJsonOptions& options = {});
+
+}  // namespace climbcover::io

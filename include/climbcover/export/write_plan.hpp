@@ -1,0 +1,27 @@
+// The plan folder (output version 1): path.csv, plan.json, plan.png and
+// path.ply, written through AtomicDir so that a failed or interrupted run
+// leaves an existing folder untouched. Identical inputs give byte-identical
+// files (plan.json leaves out the timings unless asked, see plan_json.hpp).
+#pragma once
+#include <filesystem>
+
+#include "climbcover/export/plan_json.hpp"
+#include "climbcover/plan/planner.hpp"
+
+namespace climbcover::io {
+
+struct PlanOutputOptions {
+  bool timings = false;  // "timings_ms" in plan.json
+};
+
+inline constexpr const char* kPathCsvFile = "path.csv";
+inline constexpr const char* kPlanJsonFile = "plan.json";
+inline constexpr const char* kPlanPngFile = "plan.png";
+inline constexpr const char* kPathPlyFile = "path.ply";
+
+// Encodes everything in memory, then writes the folder. Throws InputError
+// naming the folder or file when it cannot be written.
+void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const Plan& plan,
+               const PlanOutputOptions& options = {});
+
+}  // namespace climbcover::io

@@ -1,0 +1,51 @@
+#include "climbcover/export/plan_json.hpp"
+
+namespace climbcover::io {
+
+nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const PlanJsonOptions& options) {
+  const PlanStatistics& s = p.stats;
+  nlohmann::ordered_json j;
+  j["format"] = kPlanFormat;
+  j["version"] = kPlanVersion;
+  j["order"] = std::string(name(p.order));
+  j["delta_j"] = p.delta_j;
+  j["sensor_width"] = p.sensor_width;
+  j["start"] = {{"i", p.start.i}, {"j", p.start.j}};
+  j["areas"] = s.areas;
+  j["segments"] = s.segments;
+  j["inspection_cells"] = s.inspection_cells;
+  j["connecting_cells"] = s.connecting_cells;
+  j["inspection_length_m"] = s.inspection_length_m;
+  j["connecting_length_m"] = s.connecting_length_m;
+  j["path_length_m"] = s.path_length_m;
+  j["coverage"] = {{"free_cells", s.coverage.free_cells},
+                   {"covered_free_cells", s.coverage.covered_free_cells},
+                   {"traversable_cells", s.coverage.traversable_cells},
+                   {"covered_traversable_cells", s.coverage.covered_traversable_cells}};
+  j["unreachable_cells"] = s.unreachable_cells;
+  nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();
+  for (int k : p.unreachable) {
+    const InspectionSegment& seg = p.segments[std::size_t(k)];
+    unreachable.push_back({{"segment", k},
+                           {"j", seg.j},
+                           {"i_first", seg.i_first},
+                           {"i_last", seg.i_last},
+                           {"cells", seg.cells()},
+                           {"axial_m", g.axial(seg.j)},
+                           {"theta_first_rad", g.theta(seg.i_first)},
+                           {"theta_last_rad", g.theta(seg.i_last)}});
+  }
+  j["unreachable_segments"] = std::move(unreachable);
+  if (options.timings) {
+    const PlanTimings& t = p.timings;
+    j["timings_ms"] = {{"grids", t.grids},           {"sampling", t.sampling},     {"ordering", t.ordering},
+                       {"connecting", t.connecting}, {"projection", t.projection}, {"total", t.total}};
+  }
+  return j;
+}
+
+std::string planJsonText(const GridGeometry& g, const Plan& p, const PlanJsonOptions& options) {
+  return planJson(g, p, options).dump(2) + "\n";
+}
+
+}  // namespace climbcover::io

@@ -1,0 +1,199 @@
+#include "climbcover/export/plan_png.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "climbcover/export/path_ply.hpp"
+
+namespace climbcover::io {
+namespace {
+
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kFontScale = 0.45;
+constexpr int kMargin = 12;         // around everything
+constexpr int kSeamBand = 22;       // text band above and below the map
+constexpr int kLegendRow = 20;      // height of one legend entry or title line
+
+cv::Scalar bgr(const Rgb& c) { return {double(c[2]), double(c[1]), double(c[0])}; }
+const cv::Scalar kText{20, 20, 20};
+const cv::Scalar kUnreachable{0, 0, 0};
+const cv::Scalar kStart{0, 160, 0};
+const cv::Scalar kSeam{0, 0, 0};
+
+// Cell -> pixel mapping of the map: `scale` pixels per cell (below 1 when
+// the grid is shrunk), map origin at (x0, y0).
+struct Mapping {
+  double scale = 1;
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+  cv::Point centre(CellIndex c) const {
+    return {x0 + int(std::floor((c.j + 0.5) * scale)), y0 + int(std::floor((c.i + 0.5) * scale))};
+  }
+};
+
+void text(cv::Mat& img, const std::string& s, cv::Point at) {
+  cv::putText(img, s, at, kFont, kFontScale, kText, 1, cv::LINE_AA);
+}
+
+void dashedLine(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& colour, int thickness) {
+  const int dash = 8;
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  for (double t = 0; t < length; t += 2 * dash) {
+    const double t1 = std::min(length, t + dash);
+    cv::Point p(a.x + int((b.x - a.x) * t / length), a.y + int((b.y - a.y) * t / length));
+    cv::Point q(a.x + int((b.x - a.x) * t1 / length), a.y + int((b.y - a.y) * t1 / length));
+    cv::line(img, p, q, colour, thickness, cv::LINE_8);
+  }
+}
+
+// The label colours, one pixel per cell, paled where the robot may not go
+// although the label is traversable (the dilation margin).
+cv::Mat labelImage(const GridAssets& a, const Plan& p) {
+  const GridGeometry& g = a.geometry;
+  cv::Mat img(g.i_max, g.j_max, CV_8UC3);
+  cv::Vec3b colour_of[256];
+  for (int id = 0; id < 256; ++id) {
+    const LabelInfo* l = a.labels.find(LabelId(id));
+    const Rgb c = l ? l->color : Rgb{255, 255, 255};
+    colour_of[id] = cv::Vec3b(c[2], c[1], c[0]);
+  }
+  for (int i = 0; i < g.i_max; ++i) {
+    cv::Vec3b* row = img.ptr<cv::Vec3b>(i);
+    for (int j = 0; j < g.j_max; ++j) {
+      const std::size_t k = g.index(i, j);
+      cv::Vec3b c = colour_of[a.label[k]];
+      if (p.grids.traversable[k] && !p.grids.free[k])
+        for (int ch = 0; ch < 3; ++ch) c[ch] = std::uint8_t((int(c[ch]) + 2 * 255) / 3);
+      row[j] = c;
+    }
+  }
+  return img;
+}
+
+int textWidth(const std::string& s) {
+  int baseline = 0;
+  return cv::getTextSize(s, kFont, kFontScale, 1, &baseline).width;
+}
+
+std::vector<std::string> title(const Plan& p) {
+  char a[160], b[160];
+  std::snprintf(a, sizeof(a), "climbcover plan: order %s, delta_j %d, %zu segments in %zu areas",
+                std::string(name(p.order)).c_str(), p.delta_j, p.stats.segments, p.stats.areas);
+  std::snprintf(b, sizeof(b), "path %.1f m (connecting %.1f m); %zu of %zu free cells covered", p.stats.path_length_m,
+                p.stats.connecting_length_m, p.stats.coverage.covered_free_cells, p.stats.coverage.free_cells);
+  return {a, b, "rows: theta (-180 deg at the top, +180 at the bottom); columns: axis z, nose on the left"};
+}
+
+}  // namespace
+
+std::string planPng(const GridAssets& a, const Plan& p) {
+  const GridGeometry& g = a.geometry;
+  const int longest = std::max(g.i_max, g.j_max);
+  Mapping m;
+  if (longest > 4000)
+    m.scale = 1.0 / std::ceil(double(longest) / 4000.0);
+  else
+    m.scale = std::clamp(2000 / longest, 1, 12);
+  m.width = int(std::ceil(g.j_max * m.scale));
+  m.height = int(std::ceil(g.i_max * m.scale));
+
+  // Legend entries: the plan's colours, then the labels present.
+  struct Entry {
+    cv::Scalar colour;
+    std::string label;
+    int kind;  // 0 swatch, 1 line, 2 dashed line, 3 circle
+  };
+  std::vector<Entry> legend = {{bgr(kInspectColour), "inspection segment p_k", 1},
+                               {bgr(kConnectColour), "connecting segment d_k1,k2", 1},
+                               {kStart, "start", 3},
+                               {kSeam, "seam (theta = -180 = +180 deg)", 2},
+                               {cv::Scalar(235, 235, 235), "traversable, within delta_j of an obstacle", 0}};
+  if (!p.unreachable.empty())
+    legend.push_back({kUnreachable, "unreachable segment (" + std::to_string(p.unreachable.size()) + ")", 1});
+  std::vector<std::size_t> count(256, 0);
+  for (LabelId l : a.label) ++count[l];
+  for (const LabelInfo& l : a.labels.all())
+    if (count[l.id] > 0)
+      legend.push_back({bgr(l.color), l.name + (l.traversable ? "" : " (obstacle)"), 0});
+
+  // Wide enough for the map, the title and two legend columns.
+  const std::vector<std::string> lines = title(p);
+  int legend_column = 0;
+  for (const Entry& e : legend) legend_column = std::max(legend_column, 30 + textWidth(e.label) + 20);
+  int canvas_width = std::max(m.width, 2 * legend_column);
+  for (const std::string& l : lines) canvas_width = std::max(canvas_width, textWidth(l));
+  canvas_width += 2 * kMargin;
+  const int per_row = std::max(1, (canvas_width - 2 * kMargin) / legend_column);
+  const int legend_rows = int((legend.size() + std::size_t(per_row) - 1) / std::size_t(per_row));
+  const int title_height = int(lines.size()) * kLegendRow;
+  m.x0 = kMargin;
+  m.y0 = kMargin + title_height + kSeamBand;
+  const int legend_y = m.y0 + m.height + kSeamBand + kLegendRow / 2;
+  const int canvas_height = legend_y + legend_rows * kLegendRow + kMargin;
+  cv::Mat canvas(canvas_height, canvas_width, CV_8UC3, cv::Scalar(255, 255, 255));
+
+  for (std::size_t n = 0; n < lines.size(); ++n) text(canvas, lines[n], {kMargin, kMargin + 12 + int(n) * kLegendRow});
+
+  cv::Mat labels = labelImage(a, p), scaled;
+  cv::resize(labels, scaled, cv::Size(m.width, m.height), 0, 0, cv::INTER_NEAREST);
+  scaled.copyTo(canvas(cv::Rect(m.x0, m.y0, m.width, m.height)));
+
+  const int thick = std::max(1, int(m.scale / 3));
+  for (const ConnectingSegment& c : p.connections) {
+    cv::Point prev = m.centre(c.from);
+    for (CellIndex q : c.cells) {
+      const cv::Point next = m.centre(q);
+      cv::line(canvas, prev, next, bgr(kConnectColour), thick, cv::LINE_8);
+      prev = next;
+    }
+    cv::line(canvas, prev, m.centre(c.to), bgr(kConnectColour), thick, cv::LINE_8);
+  }
+  for (int k : p.unreachable) {
+    const InspectionSegment& s = p.segments[std::size_t(k)];
+    cv::line(canvas, m.centre({s.i_first, s.j}), m.centre({s.i_last, s.j}), kUnreachable, thick, cv::LINE_8);
+  }
+  for (int k : p.sequence) {
+    const InspectionSegment& s = p.segments[std::size_t(k)];
+    cv::line(canvas, m.centre(s.begin()), m.centre(s.end()), bgr(kInspectColour), thick, cv::LINE_8);
+  }
+  cv::circle(canvas, m.centre(p.start), std::max(4, int(2 * m.scale)), kStart, 2, cv::LINE_8);
+
+  // The seam: the map's top and bottom edges are the same line on the aircraft.
+  dashedLine(canvas, {m.x0, m.y0 - 2}, {m.x0 + m.width, m.y0 - 2}, kSeam, 2);
+  dashedLine(canvas, {m.x0, m.y0 + m.height + 1}, {m.x0 + m.width, m.y0 + m.height + 1}, kSeam, 2);
+  text(canvas, "seam, theta = -180 deg (the robot does not cross it)", {m.x0, m.y0 - 8});
+  text(canvas, "seam, theta = +180 deg", {m.x0, m.y0 + m.height + 17});
+
+  for (std::size_t n = 0; n < legend.size(); ++n) {
+    const int x = kMargin + int(n % std::size_t(per_row)) * legend_column;
+    const int y = legend_y + int(n / std::size_t(per_row)) * kLegendRow;
+    const Entry& e = legend[n];
+    const cv::Rect box(x, y, 24, 12);
+    switch (e.kind) {
+      case 0:
+        cv::rectangle(canvas, box, e.colour, cv::FILLED);
+        cv::rectangle(canvas, box, cv::Scalar(120, 120, 120), 1);
+        break;
+      case 1:
+        cv::line(canvas, {x, y + 6}, {x + 24, y + 6}, e.colour, 3, cv::LINE_8);
+        break;
+      case 2:
+        dashedLine(canvas, {x, y + 6}, {x + 24, y + 6}, e.colour, 2);
+        break;
+      default:
+        cv::circle(canvas, {x + 12, y + 6}, 5, e.colour, 2, cv::LINE_8);
+    }
+    text(canvas, e.label, {x + 30, y + 11});
+  }
+
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", canvas, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+    throw std::runtime_error("PNG encoding failed");
+  return std::string(bytes.begin(), bytes.end());
+}
+
+}  // namespace climbcover::io

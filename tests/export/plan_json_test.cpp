@@ -1,0 +1,64 @@
+#include "climbcover/export/plan_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include "export_fixture.hpp"
+
+using namespace climbcover;
+using namespace climbcover::testing;
+
+TEST(PlanJson, HoldsTheStatisticsInOrder) {
+  const GridAssets a = exportAssets();
+  const Plan p = exportPlan(a);
+  const std::string text = io::planJsonText(a.geometry, p);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  const std::vector<std::string> expected = {"format", "version", "order", "delta_j", "sensor_width", "start", "areas",
+                                             "segments", "inspection_cells", "connecting_cells",
+                                             "inspection_length_m", "connecting_length_m", "path_length_m",
+                                             "coverage", "unreachable_cells", "unreachable_segments"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(j["format"], "climbcover-plan");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["order"], "areas");
+  EXPECT_EQ(j["delta_j"], 1);
+  EXPECT_EQ(j["start"]["i"], 20);
+  EXPECT_EQ(j["areas"], p.stats.areas);
+  EXPECT_EQ(j["segments"], p.segments.size());
+  EXPECT_EQ(j["inspection_cells"], p.stats.inspection_cells);
+  EXPECT_EQ(j["connecting_cells"], p.stats.connecting_cells);
+  EXPECT_EQ(j["inspection_length_m"].get<double>(), p.stats.inspection_length_m);  // exact round trip
+  EXPECT_EQ(j["path_length_m"].get<double>(), p.stats.path_length_m);
+  EXPECT_EQ(j["coverage"]["free_cells"], p.stats.coverage.free_cells);
+  EXPECT_EQ(j["coverage"]["covered_traversable_cells"], p.stats.coverage.covered_traversable_cells);
+  // The pocket is reported, segment by segment, with where it is.
+  ASSERT_FALSE(p.unreachable.empty());
+  ASSERT_EQ(j["unreachable_segments"].size(), p.unreachable.size());
+  std::size_t cells = 0;
+  for (std::size_t n = 0; n < p.unreachable.size(); ++n) {
+    const auto& u = j["unreachable_segments"][n];
+    const InspectionSegment& s = p.segments[std::size_t(p.unreachable[n])];
+    EXPECT_EQ(u["segment"], p.unreachable[n]);
+    EXPECT_EQ(u["j"], s.j);
+    EXPECT_EQ(u["i_first"], s.i_first);
+    EXPECT_EQ(u["i_last"], s.i_last);
+    EXPECT_NEAR(u["axial_m"].get<double>(), a.geometry.axial(s.j), 1e-12);
+    cells += u["cells"].get<std::size_t>();
+  }
+  EXPECT_EQ(j["unreachable_cells"], cells);
+  EXPECT_FALSE(j.contains("timings_ms"));
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(PlanJson, TimingsOnlyWhenAsked) {
+  const GridAssets a = exportAssets();
+  const Plan p = exportPlan(a);
+  const nlohmann::ordered_json j = io::planJson(a.geometry, p, {true});
+  ASSERT_TRUE(j.contains("timings_ms"));
+  std::vector<std::string> keys;
+  for (auto it = j["timings_ms"].begin(); it != j["timings_ms"].end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "total"}));
+  EXPECT_EQ(j["timings_ms"]["total"].get<double>(), p.timings.total);
+  EXPECT_GE(p.timings.total, p.timings.connecting);
+}
