@@ -1,36 +1,61 @@
-// The translation unit of the densify stage that includes CGAL's remeshing.
+// Densification: every triangle is refined into a regular sub-triangulation
+// whose edges are at most max_edge long, and the refinement's vertices become
+// the cloud.
+//
+// Why not CGAL's PMP::split_long_edges: it bisects the listed edges but not
+// the edges it adds to keep faces triangular, so long CAD panels end up as
+// fans with no vertex inside (cells of the grid without points). Bisecting
+// those too (longest-edge bisection) keeps the shape of thin input triangles,
+// and the long thin fuselage panels of a CAD export then refine into
+// millions of slivers (4.2 million points on the example instead of about
+// half a million). A per-triangle lattice along the two edges at the largest
+// angle gives edges <= max_edge with a point density close to the minimum
+// for any triangle shape, in one linear pass, and deterministically.
 #include "climbcover/mesh/densify.hpp"
 
 #include <Eigen/Geometry>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
-
 #include <cmath>
-#include <map>
+#include <cstring>
+#include <unordered_set>
 
 #include "climbcover/core/error.hpp"
 
 namespace climbcover {
+namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
-namespace PMP = CGAL::Polygon_mesh_processing;
+struct PointHash {
+  std::size_t operator()(const Eigen::Vector3f& p) const {
+    std::uint32_t b[3];
+    std::memcpy(b, p.data(), sizeof b);
+    return (std::size_t(b[0]) * 73856093u) ^ (std::size_t(b[1]) * 19349663u) ^ (std::size_t(b[2]) * 83492791u);
+  }
+};
+
+// Lattice counts along c->a and c->b so that the three edge directions of
+// the sub-triangles (u, v and u - v) are all at most h.
+std::pair<int, int> latticeCounts(const Eigen::Vector3d& ca, const Eigen::Vector3d& cb, double h) {
+  int n1 = std::max(1, int(std::ceil(ca.norm() / h))), n2 = std::max(1, int(std::ceil(cb.norm() / h)));
+  for (int guard = 0; guard < 64 && (ca / n1 - cb / n2).norm() > h; ++guard) {
+    // Refine the direction whose step is longer; the angle at c is >= 60
+    // degrees, so this converges in a few steps.
+    if (ca.norm() / n1 >= cb.norm() / n2)
+      n1 = int(std::ceil(n1 * 1.25));
+    else
+      n2 = int(std::ceil(n2 * 1.25));
+  }
+  return {n1, n2};
+}
+
+}  // namespace
 
 std::size_t estimateDensePoints(const LabelledMesh& mesh, double max_edge) {
-  // Splitting until edges are <= h leaves roughly one vertex per 0.35 h^2 of
-  // area (edges between h/2 and h), plus the vertices on long thin panels'
-  // edges; the estimate errs high on purpose since it guards allocation.
-  double area = 0, edges = 0;
+  std::size_t n = 0;
   for (const auto& f : mesh.faces) {
     const Eigen::Vector3d &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
-    area += 0.5 * (b - a).cross(c - a).norm();
-    edges += (b - a).norm() + (c - b).norm() + (a - c).norm();
+    const auto [n1, n2] = latticeCounts(a - c, b - c, max_edge);
+    n += std::size_t(n1 + 1) * std::size_t(n2 + 1) / 2 + std::size_t(n1 + n2) + 1;
   }
-  const double h = max_edge;
-  return std::size_t(area / (0.35 * h * h) + edges / h) + mesh.vertices.size();
+  return n;
 }
 
 LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max_points, DensifyStats* stats) {
@@ -42,44 +67,56 @@ LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max
   DensifyStats st;
   st.input_vertices = mesh.vertices.size();
   LabelledCloud cloud;
-  cloud.points.reserve(std::min(estimate, max_points));
-  cloud.labels.reserve(std::min(estimate, max_points));
+  cloud.points.reserve(estimate);
+  cloud.labels.reserve(estimate);
+  cloud.normals.reserve(estimate);
 
-  // Faces grouped by part, in part order, so the output order is stable.
+  // Faces part by part (in part order) so the output order is stable; points
+  // shared by neighbouring triangles of a part (its vertices, and edge points
+  // where both sides sample the edge alike) are kept once.
   std::vector<std::vector<std::size_t>> by_part(mesh.parts.size());
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) by_part[mesh.face_part[f]].push_back(f);
-
+  std::unordered_set<Eigen::Vector3f, PointHash> seen;
   for (std::size_t p = 0; p < by_part.size(); ++p) {
-    if (by_part[p].empty()) continue;
-    // Local soup of this part, with vertices renumbered.
-    std::map<std::uint32_t, std::size_t> local;
-    std::vector<K::Point_3> pts;
-    std::vector<std::array<std::size_t, 3>> polys;
+    seen.clear();
+    const LabelId label = mesh.parts[p].label;
     for (std::size_t f : by_part[p]) {
-      std::array<std::size_t, 3> t{};
-      for (int c = 0; c < 3; ++c) {
-        auto [it, fresh] = local.try_emplace(mesh.faces[f][c], pts.size());
-        if (fresh) {
-          const Eigen::Vector3d& v = mesh.vertices[mesh.faces[f][c]];
-          pts.emplace_back(v.x(), v.y(), v.z());
-        }
-        t[c] = it->second;
+      const auto& t = mesh.faces[f];
+      // c: the vertex at the largest angle, opposite the longest edge.
+      int k = 0;
+      double longest = -1;
+      for (int e = 0; e < 3; ++e) {
+        const double l = (mesh.vertices[t[(e + 1) % 3]] - mesh.vertices[t[(e + 2) % 3]]).squaredNorm();
+        if (l > longest) longest = l, k = e;
       }
-      polys.push_back(t);
-    }
-    const std::size_t before = pts.size();
-    // Real exports are not manifold; orienting the soup duplicates the
-    // vertices it must so that a Surface_mesh can hold it.
-    PMP::orient_polygon_soup(pts, polys);
-    st.non_manifold_fixed += pts.size() - before;
-    SurfaceMesh sm;
-    PMP::polygon_soup_to_polygon_mesh(pts, polys, sm);
-    PMP::split_long_edges(edges(sm), max_edge, sm);
-    const LabelId l = mesh.parts[p].label;
-    for (auto v : sm.vertices()) {
-      const K::Point_3& q = sm.point(v);
-      cloud.points.emplace_back(float(q.x()), float(q.y()), float(q.z()));
-      cloud.labels.push_back(l);
+      const Eigen::Vector3d& c = mesh.vertices[t[k]];
+      const Eigen::Vector3d ca = mesh.vertices[t[(k + 1) % 3]] - c, cb = mesh.vertices[t[(k + 2) % 3]] - c;
+      const auto [n1, n2] = latticeCounts(ca, cb, max_edge);
+      const Eigen::Vector3d fn = ca.cross(cb);
+      // The face's own normal: exact for a mesh, where PCA over neighbours
+      // would blur it across creases (winding is fixed to outward later).
+      const Eigen::Vector3f normal = fn.norm() > 0 ? Eigen::Vector3f(fn.normalized().cast<float>()) : Eigen::Vector3f::Zero();
+      for (int s = 0; s <= n1; ++s) {
+        // t/n2 <= 1 - s/n1, in integers to avoid rounding at the far edge.
+        const int t_max = int((std::int64_t(n1 - s) * n2) / n1);
+        for (int u = 0; u <= t_max; ++u) {
+          const Eigen::Vector3f q = (c + ca * (double(s) / n1) + cb * (double(u) / n2)).cast<float>();
+          if (!seen.insert(q).second) continue;
+          cloud.points.push_back(q);
+          cloud.labels.push_back(label);
+          cloud.normals.push_back(normal);
+        }
+        // The far edge itself (s/n1 + t/n2 == 1) when the lattice misses it.
+        if ((std::int64_t(n1 - s) * n2) % n1 != 0) {
+          const double tt = double(n1 - s) / n1;
+          const Eigen::Vector3f q = (c + ca * (double(s) / n1) + cb * tt).cast<float>();
+          if (seen.insert(q).second) {
+            cloud.points.push_back(q);
+            cloud.labels.push_back(label);
+            cloud.normals.push_back(normal);
+          }
+        }
+      }
     }
     if (cloud.points.size() > max_points)
       throw InputError("--max-edge", "densifying made more than " + std::to_string(max_points) + " points");

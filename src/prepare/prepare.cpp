@@ -173,7 +173,9 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     r.cloud = readLabelledCloud(input, labels, s.max_points);
     frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
   }
-  if (!r.cloud.hasNormals()) {
+  if (r.cloud.hasNormals()) {
+    orientOutward(r.cloud, frame);  // face normals of the mesh, or the cloud file's own
+  } else {
     Timer t(&r.timings, "normals");
     say(progress, "normals: PCA over " + std::to_string(s.normal_neighbours) + " neighbours (PCL)");
     NormalSettings ns;

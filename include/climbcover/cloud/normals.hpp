@@ -16,4 +16,8 @@ struct NormalSettings {
 // neighbourhood is degenerate get the radial direction.
 void estimateNormals(LabelledCloud& cloud, const CylFrame& frame, const NormalSettings& settings);
 
+// Turns existing normals outward (n . radial >= 0); zero or non-finite
+// normals become the radial direction.
+void orientOutward(LabelledCloud& cloud, const CylFrame& frame);
+
 }  // namespace climbcover
