@@ -5,6 +5,9 @@ add_executable(climbcover
   inspect_cmd.cpp
   prepare_cmd.cpp
   info_cmd.cpp
+  plan_cmd.cpp
+  demo_cmd.cpp
 )
-target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_io CLI11::CLI11)
+target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_export climbcover_io CLI11::CLI11)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(climbcover PRIVATE CLIMBCOVER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -18,6 +18,8 @@ struct Output {
 void addInspect(CLI::App& app, Output& out);
 void addPrepare(CLI::App& app, Output& out);  // also adds `densify`
 void addInfo(CLI::App& app, Output& out);
+void addPlan(CLI::App& app, Output& out);
+void addDemo(CLI::App& app, Output& out);
 // Commands added by later stages register here too (one line each in main.cpp).
 
 }  // namespace climbcover::cli

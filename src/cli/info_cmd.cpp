@@ -24,7 +24,8 @@ void runInfo(const InfoOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["assets"] = o.dir;
-    for (auto& [key, value] : io::summaryJson(a).items()) j[key] = value;
+    const nlohmann::ordered_json facts = io::summaryJson(a);  // a named object: items() refers into it
+    for (const auto& [key, value] : facts.items()) j[key] = value;
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "assets:      " << o.dir << "\n" << io::summary(a);

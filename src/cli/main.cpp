@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   using namespace climbcover;
   CLI::App app{
       "climbcover: full-coverage inspection paths for climbing robots on aircraft fuselages.\n"
-      "Pipeline: inspect (mesh parts and labels) -> prepare (grid assets) -> plan (path).",
+      "Pipeline: inspect (mesh parts and labels) -> prepare (grid assets) -> plan (path).\n"
+      "Start with: climbcover demo -o demo",
       "climbcover"};
   app.set_version_flag("--version", std::string("climbcover ") + CLIMBCOVER_VERSION);
   app.require_subcommand(1);
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   cli::addInspect(app, out);
   cli::addPrepare(app, out);
   cli::addInfo(app, out);
+  cli::addPlan(app, out);
+  cli::addDemo(app, out);
 
   try {
     app.parse(argc, argv);

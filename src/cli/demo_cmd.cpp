@@ -1,0 +1,90 @@
+// `climbcover demo -o DIR`: the whole pipeline on the bundled example
+// aircraft. prepare -> DIR/assets, plan (Algorithm 1) -> DIR/plan, and the
+// paper's baseline without sorting by areas -> DIR/plan-none, with the
+// comparison of the paper's Table 5.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "climbcover/core/error.hpp"
+#include "climbcover/export/write_plan.hpp"
+#include "climbcover/plan/planner.hpp"
+#include "climbcover/prepare/prepare.hpp"
+#include "commands.hpp"
+
+namespace climbcover::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct DemoOptions {
+  std::string output = "demo", data;
+};
+
+// The bundled data: beside the executable's source tree (build/../data), or
+// the source folder it was built from.
+fs::path findData(const std::string& given) {
+  if (!given.empty()) return given;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (const fs::path& candidate : {exe.parent_path().parent_path() / "data", fs::path(CLIMBCOVER_DATA_DIR)})
+    if (fs::exists(candidate / "example" / "aircraft.obj", ec)) return candidate;
+  throw InputError("--data", "cannot find the bundled example (data/example/aircraft.obj); pass --data DIR");
+}
+
+void runDemo(const DemoOptions& o, const Output& out) {
+  const fs::path data = findData(o.data);
+  const fs::path mesh = data / "example" / "aircraft.obj", rules = data / "example" / "rules.yaml";
+  const fs::path dir = o.output;
+  PrepareSettings ps;
+  ps.rules = rules.string();
+  out.progress("demo: prepare " + mesh.string() + " -> " + (dir / "assets").string());
+  const PrepareResult prepared = prepare(mesh, ps, [&](const std::string& s) { out.progress("  " + s); });
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
+  io::writeAssets(dir / "assets", prepared.assets);
+
+  struct Row {
+    const char* name;
+    PlanStatistics stats;
+  };
+  std::vector<Row> rows;
+  for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+    PlannerSettings s;
+    s.order = order;
+    const fs::path target = dir / (order == PlanOrder::areas ? "plan" : "plan-none");
+    out.progress("demo: plan --order " + std::string(name(order)) + " -> " + target.string());
+    const Plan p = plan(prepared.assets.grid, s);
+    io::writePlan(target, prepared.assets.grid, p, {});
+    rows.push_back({order == PlanOrder::areas ? "with sorting by areas" : "without sorting by areas", p.stats});
+  }
+  const GridGeometry& g = prepared.assets.grid.geometry;
+  std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments\n", g.i_max,
+              g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
+  std::printf("%-26s %12s %12s %10s\n", "", "path (m)", "connect wp", "coverage");
+  for (const Row& r : rows)
+    std::printf("%-26s %12.1f %12zu %9.2f%%\n", r.name, r.stats.path_length_m, r.stats.connecting_cells,
+                r.stats.coverage.free_cells
+                    ? 100.0 * double(r.stats.coverage.covered_free_cells) / double(r.stats.coverage.free_cells)
+                    : 100.0);
+  std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
+              rows[0].stats.path_length_m / rows[1].stats.path_length_m,
+              double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, path.ply, plan.json), %s/plan-none\n",
+              dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
+}
+
+}  // namespace
+
+void addDemo(CLI::App& app, Output& out) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* sub = app.add_subcommand("demo", "Prepare and plan the bundled example aircraft (both orders, Table 5)");
+  sub->add_option("-o,--output", o->output, "Folder for assets/, plan/ and plan-none/")->capture_default_str();
+  sub->add_option("--data", o->data, "Folder holding example/aircraft.obj (default: the bundled data)");
+  sub->add_flag("-q,--quiet", out.quiet, "No progress on stderr");
+  sub->callback([o, &out] { runDemo(*o, out); });
+}
+
+}  // namespace climbcover::cli

@@ -1,0 +1,131 @@
+#include "plan_cmd.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "climbcover/core/error.hpp"
+#include "climbcover/export/write_plan.hpp"
+#include "climbcover/io/assets_io.hpp"
+#include "climbcover/plan/planner.hpp"
+#include "options.hpp"
+
+namespace climbcover::cli {
+namespace {
+
+struct PlanOptions {
+  std::string assets, output, order = "areas", start;
+  double sensor_width = PlannerSettings{}.sensor_width;
+  int delta_j = 0;
+  bool delta_j_given = false, strict = false, timings = false;
+  std::size_t max_cells = io::AssetLimits{}.max_cells;
+};
+
+// "i,j": two integer cell indices.
+CellIndex parseCell(const std::string& text, const std::string& option) {
+  const auto v = parseNumbers(text, 2, option);
+  for (double x : v)
+    if (x != double(int(x))) throw InputError(option + " " + text, "needs two whole cell indices i,j");
+  return {int(v[0]), int(v[1])};
+}
+
+double percent(std::size_t part, std::size_t whole) { return whole ? 100.0 * double(part) / double(whole) : 100.0; }
+
+// Unreachable segments are reported even with --quiet: they are a gap in
+// the coverage, not progress.
+void reportUnreachable(const GridGeometry& g, const Plan& p) {
+  if (p.unreachable.empty()) return;
+  const InspectionSegment& s = p.segments[std::size_t(p.unreachable.front())];
+  std::fprintf(stderr,
+               "warning: %zu inspection segments (%zu cells) cannot be reached from the start (%d, %d); the first at "
+               "j = %d (z = %.3f m), rows %d..%d; see unreachable_segments in plan.json (--strict makes this an "
+               "error)\n",
+               p.unreachable.size(), p.stats.unreachable_cells, p.start.i, p.start.j, s.j, g.axial(s.j), s.i_first,
+               s.i_last);
+}
+
+void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, double write_ms) {
+  const PlanStatistics& s = p.stats;
+  char source[64];
+  if (o.delta_j_given)
+    std::snprintf(source, sizeof source, "from --delta-j");
+  else
+    std::snprintf(source, sizeof source, "sensor %g m over dz %g m", p.sensor_width, g.dz);
+  std::fprintf(stderr, "plan: %d x %d grid, delta_j %d (%s), order %s\n", g.i_max, g.j_max, p.delta_j, source,
+               std::string(name(p.order)).c_str());
+  std::fprintf(stderr, "segments: %zu in %zu areas; start (%d, %d)\n", s.segments, s.areas, p.start.i, p.start.j);
+  std::fprintf(stderr, "path: %.1f m = %.1f m inspecting + %.1f m connecting; %zu inspect + %zu connect waypoints\n",
+               s.path_length_m, s.inspection_length_m, s.connecting_length_m, s.inspection_cells, s.connecting_cells);
+  std::fprintf(stderr, "coverage: %zu of %zu free cells (%.1f%%), %zu of %zu traversable cells (%.1f%%)\n",
+               s.coverage.covered_free_cells, s.coverage.free_cells,
+               percent(s.coverage.covered_free_cells, s.coverage.free_cells), s.coverage.covered_traversable_cells,
+               s.coverage.traversable_cells, percent(s.coverage.covered_traversable_cells, s.coverage.traversable_cells));
+  if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
+  const PlanTimings& t = p.timings;
+  std::fprintf(stderr, "time: grids %s, sampling %s, ordering %s, connecting %s, projection %s, total %s; write %s\n",
+               formatMs(t.grids).c_str(), formatMs(t.sampling).c_str(), formatMs(t.ordering).c_str(),
+               formatMs(t.connecting).c_str(), formatMs(t.projection).c_str(), formatMs(t.total).c_str(),
+               formatMs(write_ms).c_str());
+}
+
+void runPlan(const PlanOptions& o, const Output& out) {
+  PlannerSettings s;
+  s.sensor_width = o.sensor_width;
+  if (o.delta_j_given) s.delta_j = o.delta_j;
+  const auto order = parsePlanOrder(o.order);
+  if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1) or 'none' (sampling order)");
+  s.order = *order;
+  if (!o.start.empty()) s.start = parseCell(o.start, "--start");
+  s.strict = o.strict;
+
+  io::AssetLimits limits;
+  limits.max_cells = o.max_cells;
+  out.progress("read: " + o.assets);
+  const io::AssetsFile a = io::readAssets(o.assets, limits);
+  out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
+               " cells");
+  const Plan p = plan(a.grid, s);
+  reportUnreachable(a.grid.geometry, p);
+  out.progress("write: " + o.output);
+  const auto t0 = std::chrono::steady_clock::now();
+  io::writePlan(o.output, a.grid, p, {o.timings});
+  const double write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!out.quiet) printSummary(a.grid.geometry, p, o, write_ms);
+  std::cout << o.output << "\n";
+}
+
+}  // namespace
+
+void addPlan(CLI::App& app, Output& out) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "plan", "Plan the full-coverage inspection path on grid assets (paper sections 3.3 to 3.5)");
+  sub->add_option("assets", o->assets, "Grid assets folder (what prepare wrote)")->required();
+  sub->add_option("-o,--output", o->output, "Plan folder to write: path.csv, plan.json, plan.png, path.ply (replaced atomically)")
+      ->required();
+  sub->add_option("--sensor-width", o->sensor_width,
+                  "Width the sensor scans on the surface, in metres: delta_j = floor(width / (2 dz))")
+      ->capture_default_str();
+  CLI::Option* dj = sub->add_option("--delta-j", o->delta_j,
+                                    "Segment spacing and obstacle margin in cells (overrides --sensor-width; "
+                                    "smaller than the sensor's leaves room for tracking errors)");
+  sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); none: in sampling order")
+      ->capture_default_str();
+  sub->add_option("--start", o->start,
+                  "Start cell i,j (default: the first segment of the largest free region); segments the robot "
+                  "cannot reach from it are reported");
+  sub->add_flag("--strict", o->strict, "Make unreachable segments an error (exit 2) instead of a warning");
+  sub->add_flag("--timings", o->timings,
+                "Also write the time per stage into plan.json (which then differs from run to run)");
+  sub->add_option("--max-cells", o->max_cells, "Refuse grids with more cells than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("-q,--quiet", out.quiet, "No progress or summary on stderr");
+  sub->callback([o, dj, &out] {
+    o->delta_j_given = dj->count() > 0;
+    runPlan(*o, out);
+  });
+}
+
+}  // namespace climbcover::cli
