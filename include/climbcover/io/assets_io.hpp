@@ -80,7 +80,9 @@ AssetsFile readAssets(const std::filesystem::path& dir, const AssetLimits& limit
 // Validates, encodes everything in memory, then writes through AtomicDir: a
 // failure leaves an existing folder at `dir` untouched.
 // `extra`, when given, writes further files (prepare's cloud.pcd) into the
-// temporary folder before it is renamed into place, so they land together.
+// temporary folder before it is renamed into place, so they land together;
+// if it throws, nothing replaces `dir`. Invalid assets are the caller's bug:
+// std::invalid_argument, before anything is written.
 using ExtraFiles = std::function<void(const std::filesystem::path& tmp_dir)>;
 void writeAssets(const std::filesystem::path& dir, const AssetsFile& assets, const ExtraFiles& extra = {});
 

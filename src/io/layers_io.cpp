@@ -1,0 +1,293 @@
+// The three image layers of the grid assets, encoded with OpenCV in memory.
+//
+// OpenCV facts this file relies on (OpenCV 4.6, checked by tests/io):
+// - A 3-channel float TIFF is written with lossy SGILOG (LogLuv) unless
+//   IMWRITE_TIFF_COMPRESSION is given; LogLuv turns negative normal
+//   components into 0. With the parameter, 4.6 writes float TIFFs
+//   uncompressed whatever value it holds (we ask for LZW, lossless, should
+//   a later version honour it).
+// - It stores 3 channels as RGB, swapping channels 0 and 2 on write and
+//   back on read, so channel 0 as cv::imread returns it is nx.
+// - 8-bit Mats are BGR: labels.png is written from a BGR Mat so that the
+//   file holds the label colours as RGB.
+// - imencode/imdecode may throw cv::Exception; every decode failure becomes
+//   an InputError naming the file.
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "climbcover/core/error.hpp"
+#include "climbcover/io/assets_io.hpp"
+#include "image_probe.hpp"
+
+namespace climbcover::io {
+namespace {
+
+std::string firstLine(const std::string& s) {
+  const auto nl = s.find_first_of("\r\n");
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+std::string encode(const char* ext, const cv::Mat& m, const std::vector<int>& params, const char* what) {
+  std::vector<uchar> buf;
+  try {
+    if (!cv::imencode(ext, m, buf, params)) throw std::runtime_error(std::string("OpenCV cannot encode ") + what);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(std::string("OpenCV cannot encode ") + what + ": " + firstLine(e.what()));
+  }
+  return std::string(buf.begin(), buf.end());
+}
+
+// While OpenCV decodes, its complaints are collected instead of printed:
+// imdecode writes failures to std::cerr itself ("imdecode_(''): can't read
+// header: ...", "[ WARN:...]"), and the CLI promises a single line on stderr.
+// Swapping std::cerr's buffer is process-wide; decoding happens on the main
+// thread while no other thread writes to std::cerr.
+class CerrCapture {
+ public:
+  CerrCapture() : old_(std::cerr.rdbuf(text_.rdbuf())), level_(cv::utils::logging::getLogLevel()) {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  }
+  ~CerrCapture() {
+    std::cerr.rdbuf(old_);
+    cv::utils::logging::setLogLevel(level_);
+  }
+  // The most telling line OpenCV wrote, shortened: the text after "error: ".
+  std::string reason() const {
+    std::string s = firstLine(text_.str());
+    const auto e = s.find("error: ");
+    if (e != std::string::npos) s = s.substr(e + 7);
+    return s.size() > 160 ? s.substr(0, 157) + "..." : s;
+  }
+
+ private:
+  std::ostringstream text_;
+  std::streambuf* old_;
+  cv::utils::logging::LogLevel level_;
+};
+
+cv::Mat decode(const std::string& bytes, const std::string& source) {
+  if (bytes.size() > std::size_t(INT_MAX)) throw InputError(source, "is too large (over 2 GB)");
+  const cv::Mat buf(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  cv::Mat m;
+  std::string reason;
+  {
+    CerrCapture capture;
+    try {
+      m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      m.release();
+      reason = firstLine(e.what());
+    }
+    if (m.empty() && reason.empty()) reason = capture.reason();
+  }
+  if (m.empty())
+    throw InputError(source, "cannot be decoded (corrupt or unsupported image)" + (reason.empty() ? "" : ": " + reason));
+  if (!m.isContinuous()) m = m.clone();
+  return m;
+}
+
+std::string sizeText(std::uint32_t w, std::uint32_t h) {
+  return std::to_string(w) + " columns x " + std::to_string(h) + " rows";
+}
+
+void checkSize(std::uint32_t w, std::uint32_t h, const GridGeometry& g, const std::string& source) {
+  if (w != std::uint32_t(g.j_max) || h != std::uint32_t(g.i_max))
+    throw InputError(source, "is " + sizeText(w, h) + ", expected " + sizeText(std::uint32_t(g.j_max), std::uint32_t(g.i_max)) +
+                                 " (j_max x i_max from grid.json)");
+}
+
+// Float TIFF of `channels` channels and exactly the grid's size.
+cv::Mat decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int channels, const std::string& source) {
+  const detail::TiffInfo t = detail::probeTiff(bytes, source);
+  checkSize(t.width, t.height, g, source);
+  if (t.samples_per_pixel != channels)
+    throw InputError(source, "has " + std::to_string(t.samples_per_pixel) + " channel(s), expected " +
+                                 std::to_string(channels));
+  // LogLuv first: it also reports its samples as 16-bit integers.
+  if (t.compression == 34676 || t.compression == 34677)
+    throw InputError(source, "is LogLuv-compressed, which is lossy (negative values become 0); write it "
+                             "with IMWRITE_TIFF_COMPRESSION");
+  if (t.bits_per_sample != 32 || t.sample_format != 3)
+    throw InputError(source, "holds " + detail::tiffSampleName(t) + " samples, expected 32-bit float");
+  cv::Mat m = decode(bytes, source);
+  if (m.depth() != CV_32F || m.channels() != channels || m.rows != g.i_max || m.cols != g.j_max)
+    throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.cols) + "x" +
+                                 std::to_string(m.rows) + ", " + std::to_string(m.channels()) + " channels)");
+  return m;
+}
+
+std::string rgbText(const Rgb& c) {
+  return "(" + std::to_string(int(c[0])) + ", " + std::to_string(int(c[1])) + ", " + std::to_string(int(c[2])) + ")";
+}
+
+std::string cellText(const GridGeometry& g, std::size_t idx) {
+  const CellIndex c = g.cell(idx);
+  return "(row " + std::to_string(c.i) + ", column " + std::to_string(c.j) + ")";
+}
+
+// "<source>: N <kind> cells <problem>; first at (row i, column j)<detail>"
+[[noreturn]] void cellError(const std::string& source, std::size_t count, const std::string& kind,
+                            const std::string& problem, const GridGeometry& g, std::size_t first,
+                            const std::string& detail) {
+  throw InputError(source, std::to_string(count) + " " + kind + (count == 1 ? "cell " : "cells ") + problem +
+                               "; first at " + cellText(g, first) + detail);
+}
+
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+void checkGeometryForLayers(const GridAssets& grid) {
+  const std::size_t n = grid.geometry.cells();
+  if (grid.geometry.i_max <= 0 || grid.geometry.j_max <= 0 || grid.label.size() != n || grid.radius.size() != n ||
+      grid.normal.size() != 3 * n)
+    throw std::invalid_argument("grid layers do not match the geometry (" + std::to_string(grid.geometry.i_max) +
+                                " x " + std::to_string(grid.geometry.j_max) + " cells)");
+}
+
+}  // namespace
+
+std::string encodeLabelsPng(const GridAssets& grid) {
+  checkGeometryForLayers(grid);
+  std::array<const LabelInfo*, 256> lut{};
+  for (const auto& l : grid.labels.all()) lut[l.id] = &l;
+  cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_8UC3);
+  auto* px = m.ptr<cv::Vec3b>(0);
+  for (std::size_t k = 0; k < grid.label.size(); ++k) {
+    const LabelInfo* l = lut[grid.label[k]];
+    if (!l)
+      throw std::invalid_argument("cell " + cellText(grid.geometry, k) + " has label id " +
+                                  std::to_string(int(grid.label[k])) + ", which is not in the label table");
+    px[k] = cv::Vec3b(l->color[2], l->color[1], l->color[0]);  // BGR Mat -> RGB file
+  }
+  // Level 6: label images are mostly long runs; higher levels gain little.
+  return encode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 6}, "labels.png");
+}
+
+std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometry& g, const LabelTable& labels,
+                                     const std::string& source) {
+  const detail::PngInfo info = detail::probePng(bytes, source);
+  checkSize(info.width, info.height, g, source);
+  if (info.color_type != 2)
+    throw InputError(source, "is a " + detail::pngColorTypeName(info.color_type) +
+                                 " PNG; expected 8-bit RGB without alpha (each pixel a label colour)");
+  if (info.bit_depth != 8)
+    throw InputError(source, "is a " + std::to_string(info.bit_depth) + "-bit PNG; expected 8-bit RGB");
+  if (info.has_trns) throw InputError(source, "has a transparency (tRNS) chunk; expected plain 8-bit RGB");
+  const cv::Mat m = decode(bytes, source);
+  if (m.type() != CV_8UC3 || m.rows != g.i_max || m.cols != g.j_max)
+    throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.channels()) + " channels)");
+
+  std::vector<LabelId> out(g.cells());
+  const auto* px = m.ptr<cv::Vec3b>(0);
+  std::size_t unknown = 0, first = 0;
+  Rgb last_rgb{};
+  const LabelInfo* last = nullptr;  // label images are mostly runs: cache the last hit
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Rgb rgb{px[k][2], px[k][1], px[k][0]};
+    if (!last || rgb != last_rgb) {
+      last = labels.findColor(rgb);
+      last_rgb = rgb;
+    }
+    if (!last) {
+      if (unknown++ == 0) first = k;
+      continue;
+    }
+    out[k] = last->id;
+  }
+  if (unknown > 0) {
+    const Rgb c{px[first][2], px[first][1], px[first][0]};
+    throw InputError(source, std::to_string(unknown) + (unknown == 1 ? " pixel has" : " pixels have") +
+                                 " a colour that is no label's; first at " + cellText(g, first) + ": RGB " +
+                                 rgbText(c));
+  }
+  return out;
+}
+
+std::string encodeRadiusTiff(const GridAssets& grid) {
+  checkGeometryForLayers(grid);
+  const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC1, const_cast<float*>(grid.radius.data()));
+  return encode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5}, "radius.tiff");
+}
+
+std::string encodeNormalsTiff(const GridAssets& grid) {
+  checkGeometryForLayers(grid);
+  const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC3, const_cast<float*>(grid.normal.data()));
+  // The compression parameter must be present, or OpenCV picks lossy LogLuv.
+  return encode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5}, "normals.tiff");
+}
+
+std::vector<float> decodeRadiusTiff(const std::string& bytes, const GridGeometry& g, const std::string& source) {
+  const cv::Mat m = decodeFloatTiff(bytes, g, 1, source);
+  const float* p = m.ptr<float>(0);
+  return std::vector<float>(p, p + g.cells());
+}
+
+std::vector<float> decodeNormalsTiff(const std::string& bytes, const GridGeometry& g, const std::string& source) {
+  const cv::Mat m = decodeFloatTiff(bytes, g, 3, source);
+  const float* p = m.ptr<float>(0);
+  return std::vector<float>(p, p + 3 * g.cells());
+}
+
+void validateLayers(const GridAssets& grid, const LayerSources& src) {
+  checkGeometryForLayers(grid);
+  const GridGeometry& g = grid.geometry;
+  const std::size_t n = g.cells();
+
+  std::size_t bad = 0, first = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!grid.labels.find(grid.label[k]) && bad++ == 0) first = k;
+  if (bad) cellError(src.labels, bad, "", "with a label id that is not in the label table", g, first,
+                     ": id " + std::to_string(int(grid.label[first])));
+
+  bad = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float r = grid.radius[k];
+    if (!std::isnan(r) && !(std::isfinite(r) && r >= 0) && bad++ == 0) first = k;
+  }
+  if (bad) {
+    std::ostringstream v;
+    v << grid.radius[first];
+    cellError(src.radius, bad, "", "with an infinite or negative radius (expected metres, or NaN for no surface)", g,
+              first, ": " + v.str());
+  }
+
+  bad = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isnan(grid.radius[k]) && grid.labels.traversable(grid.label[k]) && bad++ == 0) first = k;
+  // Cross-layer rules name both files: either may be the one that is wrong.
+  if (bad) cellError(src.radius, bad, "traversable ", "without a radius (NaN here, traversable in " +
+                     baseName(src.labels) + ")", g, first, ", labelled '" + grid.labels.name(grid.label[first]) + "'");
+
+  std::size_t nonfinite = 0, nonunit = 0, first_nf = 0, first_nu = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float* v = &grid.normal[3 * k];
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+      if (nonfinite++ == 0) first_nf = k;
+      continue;
+    }
+    const double len2 = double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2];
+    if (!std::isnan(grid.radius[k]) && std::abs(len2 - 1.0) > 2e-3 && nonunit++ == 0) first_nu = k;
+  }
+  auto vec = [&](std::size_t k) {
+    std::ostringstream s;
+    s << ": (" << grid.normal[3 * k] << ", " << grid.normal[3 * k + 1] << ", " << grid.normal[3 * k + 2] << ")";
+    return s.str();
+  };
+  if (nonfinite) cellError(src.normals, nonfinite, "", "with a normal that is not finite", g, first_nf, vec(first_nf));
+  if (nonunit)
+    cellError(src.normals, nonunit, "", "with a normal that is not unit length although " + baseName(src.radius) +
+              " gives them a surface", g, first_nu, vec(first_nu));
+}
+
+}  // namespace climbcover::io
