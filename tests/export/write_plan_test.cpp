@@ -16,10 +16,12 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(CLIMBCOVER_BINARY_DIR) / "test_export_tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
+  // A parent folder of its own per test: the tests check it for leftover
+  // temporary folders, and ctest runs them in parallel.
+  const fs::path parent = fs::path(CLIMBCOVER_BINARY_DIR) / "test_export_tmp" / name;
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  return parent / "out";
 }
 
 }  // namespace
