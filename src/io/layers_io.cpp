@@ -12,6 +12,10 @@
 //   file holds the label colours as RGB.
 // - imencode/imdecode may throw cv::Exception; every decode failure becomes
 //   an InputError naming the file.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -19,6 +23,7 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -46,32 +51,74 @@ std::string encode(const char* ext, const cv::Mat& m, const std::vector<int>& pa
   return std::string(buf.begin(), buf.end());
 }
 
-// While OpenCV decodes, its complaints are collected instead of printed:
-// imdecode writes failures to std::cerr itself ("imdecode_(''): can't read
-// header: ...", "[ WARN:...]"), and the CLI promises a single line on stderr.
-// Swapping std::cerr's buffer is process-wide; decoding happens on the main
-// thread while no other thread writes to std::cerr.
-class CerrCapture {
+// While OpenCV decodes, whatever it or its codecs print is captured instead:
+// imdecode writes failures to std::cerr ("imdecode_(''): can't read
+// header: ..."), libpng prints "libpng error: ..." with fprintf, and the CLI
+// promises a single line on stderr. File descriptor 2 is pointed at an
+// in-memory file for the duration; that is process-wide, which is fine
+// because assets are decoded on the main thread while nothing else prints.
+// The captured text supplies the reason in our own message.
+class StderrCapture {
  public:
-  CerrCapture() : old_(std::cerr.rdbuf(text_.rdbuf())), level_(cv::utils::logging::getLogLevel()) {
+  StderrCapture() : level_(cv::utils::logging::getLogLevel()) {
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+    std::fflush(stderr);
+    std::cerr.flush();
+    sink_ = ::memfd_create("climbcover-stderr", MFD_CLOEXEC);
+    if (sink_ < 0) sink_ = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    saved_ = sink_ >= 0 ? ::dup(2) : -1;
+    if (saved_ >= 0) ::dup2(sink_, 2);
   }
-  ~CerrCapture() {
-    std::cerr.rdbuf(old_);
-    cv::utils::logging::setLogLevel(level_);
+  ~StderrCapture() {
+    restore();
+    if (sink_ >= 0) ::close(sink_);
   }
-  // The most telling line OpenCV wrote, shortened: the text after "error: ".
-  std::string reason() const {
-    std::string s = firstLine(text_.str());
-    const auto e = s.find("error: ");
-    if (e != std::string::npos) s = s.substr(e + 7);
-    return s.size() > 160 ? s.substr(0, 157) + "..." : s;
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // Restores stderr and returns the most telling line that was printed.
+  std::string finish() {
+    restore();
+    std::string text;
+    if (sink_ >= 0 && ::lseek(sink_, 0, SEEK_SET) == 0) {
+      char buf[4096];
+      const ssize_t n = ::read(sink_, buf, sizeof buf);
+      if (n > 0) text.assign(buf, std::size_t(n));
+    }
+    // libpng's own line wins; else OpenCV's text after "error: (-2:...) ".
+    std::string best;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      std::size_t at = line.find("libpng error: ");
+      if (at != std::string::npos) {
+        best = line.substr(at);
+        break;
+      }
+      if (best.empty() && (at = line.find("error: ")) != std::string::npos) {
+        best = line.substr(at + 7);
+        if (!best.empty() && best[0] == '(' && best.find(") ") != std::string::npos) best = best.substr(best.find(") ") + 2);
+      }
+    }
+    if (best.empty()) best = firstLine(text);
+    for (auto& c : best)
+      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    return best.size() > 160 ? best.substr(0, 157) + "..." : best;
   }
 
  private:
-  std::ostringstream text_;
-  std::streambuf* old_;
+  void restore() {
+    if (restored_) return;
+    restored_ = true;
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+    cv::utils::logging::setLogLevel(level_);
+  }
   cv::utils::logging::LogLevel level_;
+  int sink_ = -1, saved_ = -1;
+  bool restored_ = false;
 };
 
 cv::Mat decode(const std::string& bytes, const std::string& source) {
@@ -80,14 +127,15 @@ cv::Mat decode(const std::string& bytes, const std::string& source) {
   cv::Mat m;
   std::string reason;
   {
-    CerrCapture capture;
+    StderrCapture capture;
     try {
       m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception& e) {
       m.release();
       reason = firstLine(e.what());
     }
-    if (m.empty() && reason.empty()) reason = capture.reason();
+    const std::string printed = capture.finish();
+    if (reason.empty()) reason = printed;
   }
   if (m.empty())
     throw InputError(source, "cannot be decoded (corrupt or unsupported image)" + (reason.empty() ? "" : ": " + reason));

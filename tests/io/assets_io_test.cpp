@@ -220,6 +220,7 @@ TEST(AssetsRefuses, RandomCorruptionNeverCrashes) {
   const auto clean = bytesOf(t / "clean");
   std::mt19937 rng(11);
   int refused = 0, accepted = 0;
+  ::testing::internal::CaptureStderr();  // codecs must not print: the CLI promises one line
   for (int round = 0; round < 400; ++round) {
     const std::string name = kFiles[round % 4];
     std::string bytes = clean.at(name);
@@ -240,6 +241,7 @@ TEST(AssetsRefuses, RandomCorruptionNeverCrashes) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_GT(refused, 300);
   RecordProperty("accepted", accepted);
 }

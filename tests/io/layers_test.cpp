@@ -125,6 +125,20 @@ TEST(LabelsPngRefuses, EmptyGarbageTruncatedAndCorrupt) {
   refuse(encodeMat(".tiff", decodeMat(png)), "not a PNG");
 }
 
+TEST(LabelsPngRefuses, CorruptImageDataQuietlyWithLibpngsReason) {
+  // Chunks and CRCs intact, deflate data broken: only libpng can tell, and
+  // it prints to stderr itself. The reason must land in our one line instead.
+  const io::AssetsFile a = iotest::sampleAssets();
+  std::string ihdr = iotest::be32(25) + iotest::be32(40);
+  ihdr += std::string("\x08\x02\0\0\0", 5);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + iotest::chunk("IHDR", ihdr) +
+                          iotest::chunk("IDAT", "\x78\x01not deflate at all") + iotest::chunk("IEND", "");
+  ::testing::internal::CaptureStderr();
+  expectInputError([&] { io::decodeLabelsPng(png, a.grid.geometry, a.grid.labels, kPng); },
+                   {kPng, "cannot be decoded", "libpng error"});
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 TEST(RadiusTiff, RoundTripsBitForBitIncludingNaN) {
   io::AssetsFile a = iotest::sampleAssets();
   a.grid.radius = trickyFloats(a.grid.radius.size());
