@@ -81,7 +81,6 @@ void runPlan(const PlanOptions& o, const Output& out) {
 
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;
-  out.progress("read: " + o.assets);
   const io::AssetsFile a = io::readAssets(o.assets, limits);
   out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
                " cells");
