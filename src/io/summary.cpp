@@ -81,7 +81,8 @@ std::string summary(const AssetsFile& a) {
   o << "surface:     " << s.surface << " cells with a radius (" << pct(s.surface, n) << ")";
   if (s.surface) o << ", radius " << num(s.r_min, 4) << " .. " << num(s.r_max, 4) << " m";
   o << "\n";
-  o << "labels:      id  name               cells        share\n";
+  o << "labels:      " << std::setw(3) << "id" << "  " << std::left << std::setw(16) << "name" << std::right
+    << std::setw(10) << "cells" << "  " << std::setw(9) << "share" << "\n";
   for (const auto& l : grid.labels.all()) {
     o << "             " << std::setw(3) << int(l.id) << "  " << std::left << std::setw(16) << l.name << std::right
       << std::setw(10) << s.per_label[l.id] << "  " << std::setw(9) << pct(s.per_label[l.id], n)
