@@ -3,6 +3,7 @@
 # footprints, enclosed skin, holes.
 add_library(climbcover_grid STATIC
   axis_frame.cpp
+  axis_fit.cpp
   cell_reduce.cpp
   samples.cpp
   binning.cpp

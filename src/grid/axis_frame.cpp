@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "climbcover/core/error.hpp"
+#include "climbcover/grid/axis_fit.hpp"
 
 namespace climbcover {
 namespace {
@@ -62,6 +63,21 @@ BodyMoments bodyMoments(const LabelledCloud& cloud, const std::array<bool, 256>&
     }
   m.covariance /= double(m.count);
   return m;
+}
+
+// The body points, every k-th one so that at most kMaxFitPoints remain:
+// the axis fit needs the shape, not every point, and taking them by index
+// keeps the choice independent of where the cloud lies.
+constexpr std::size_t kMaxFitPoints = 200'000;
+std::vector<Eigen::Vector3d> bodyPoints(const LabelledCloud& cloud, const std::array<bool, 256>& body,
+                                        std::size_t count) {
+  const std::size_t stride = std::max<std::size_t>(1, (count + kMaxFitPoints - 1) / kMaxFitPoints);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(count / stride + 1);
+  std::size_t seen = 0;
+  for (std::size_t k = 0; k < cloud.size(); ++k)
+    if (body[cloud.labels[k]] && seen++ % stride == 0) out.push_back(cloud.points[k].cast<double>());
+  return out;
 }
 
 // Nose to tail: the nose-labelled points at the low axial end. Without a nose,
@@ -171,13 +187,26 @@ CylFrame chooseFrame(const LabelledCloud& cloud, const LabelTable& labels, const
     if (m.count == 0) throw InputError("no fuselage-labelled points (nor any traversable-labelled point) in the cloud");
   }
 
+  const bool auto_axis = settings.axis.choice == AxisChoice::kAuto;
   Eigen::Vector3d axis = settings.axis.vector;
-  if (settings.axis.choice == AxisChoice::kAuto) {
-    // The fuselage is long and thin, so its largest variance is along its axis.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m.covariance);
-    axis = orientAxis(eig.eigenvectors().col(2).normalized(), cloud, labels, m.centroid);
+  Eigen::Vector3d origin = settings.origin ? *settings.origin : m.centroid;
+  if (need_body) {
+    // The fuselage is long and thin, so its largest variance is along its
+    // axis: a first guess, which the barrel's cross-sections then correct
+    // (axis_fit.hpp). Without a barrel to fit (too few points, no circular
+    // section), the principal axis and the centroid stay.
+    if (auto_axis) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m.covariance);
+      axis = eig.eigenvectors().col(2).normalized();
+    }
+    const AxisFit fit = fitBarrelAxis(bodyPoints(cloud, bodyLabels(cloud, labels), m.count), m.centroid, axis,
+                                      auto_axis);
+    if (fit.ok) {
+      if (auto_axis) axis = fit.direction;
+      if (!settings.origin) origin = fit.point;
+    }
+    if (auto_axis) axis = orientAxis(axis, cloud, labels, origin);
   }
-  const Eigen::Vector3d origin = settings.origin ? *settings.origin : m.centroid;
   const Eigen::Vector3d up = settings.up ? *settings.up : defaultUp(axis);
   if (!origin.allFinite()) throw InputError("--origin", "must be a finite point");
   if (!up.allFinite()) throw InputError("--up", "must be a finite vector");

@@ -1,6 +1,7 @@
 climbcover_test(test_grid
   SOURCES
     axis_frame_test.cpp
+    axis_fit_test.cpp
     cell_reduce_test.cpp
     samples_test.cpp
     binning_test.cpp

@@ -1,11 +1,14 @@
 // Choosing the cylindrical frame of the unfolding (issue 3, pipeline item 3).
 //
 // The paper defines "a central axis z" by hand. Here the default is automatic:
-// the principal direction of the fuselage-labelled points through their
-// centroid, oriented nose to tail. Automatic choices depend only on the shape
-// of the labelled cloud, so a rigid motion of the cloud moves the frame with
-// it and the unfolded grid does not change (given the same `up` in the moved
-// coordinates).
+// the axis of the fuselage's constant-section barrel, fitted to the centres
+// of its cross-sections starting from the principal direction of the
+// fuselage-labelled points (axis_fit.hpp: the principal direction alone is
+// tilted by an upswept tail cone), oriented nose to tail, through the foot
+// of the points' centroid on that axis. Automatic choices depend only on the
+// shape of the labelled cloud, so a rigid motion of the cloud moves the frame
+// with it and the unfolded grid does not change (given the same `up` in the
+// moved coordinates).
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -39,7 +42,10 @@ struct FrameSettings {
   // Default: +y, or +z when the axis runs along y (y is its largest-magnitude
   // component). Must not be parallel to the axis (InputError naming `--up`).
   std::optional<Eigen::Vector3d> up;
-  // Default: the centroid of the body points (see bodyLabels).
+  // Default: the foot of the body points' centroid (see bodyLabels) on the
+  // fitted barrel axis, which for an explicit axis direction is the barrel's
+  // centre line in that direction; the centroid itself when no barrel
+  // section can be fitted.
   std::optional<Eigen::Vector3d> origin;
 };
 
