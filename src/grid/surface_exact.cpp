@@ -9,13 +9,53 @@
 
 #include <algorithm>
 
+#include "climbcover/grid/binning.hpp"
+#include "climbcover/mesh/densify.hpp"
+
 namespace climbcover {
 namespace {
+constexpr std::size_t kMaxAreaSamples = 100'000'000;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Triangles = std::vector<K::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 using Hit = Tree::Intersection_and_primitive_id<K::Ray_3>::Type;
+
+// Area samples for the footprints (see surface_exact.hpp): the mesh refined
+// so that every cell receives points at the typical skin radius, as densify
+// does for the paper's rule, normals turned outward. castCellRays does not
+// know which labels are attached, so every face is sampled; reduceSurface
+// uses such samples for footprints only.
+LabelledCloud areaSamples(const LabelledMesh& mesh, const CylFrame& frame, const GridGeometry& g,
+                          const std::vector<std::vector<SurfaceSample>>& rows,
+                          const std::vector<std::vector<std::size_t>>& row_counts) {
+  // Typical skin radius: the median over the cells of the outermost hit
+  // (each cell's hits are sorted by radius).
+  std::vector<float> outer;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::size_t end = 0;
+    for (std::size_t count : row_counts[i]) {
+      end += count;
+      if (count > 0) outer.push_back(rows[i][end - 1].rho);
+    }
+  }
+  double rho = g.dz / g.dtheta;  // no hit at all: an arc as long as dz
+  if (!outer.empty()) {
+    std::nth_element(outer.begin(), outer.begin() + std::ptrdiff_t(outer.size() / 2), outer.end());
+    rho = outer[outer.size() / 2];
+  }
+  double h = 0.5 * std::min(g.dz, std::max(rho, 1e-3) * g.dtheta);
+  // A coarser sampling rather than a refusal: prepare has already checked
+  // the input against its point limit with its own, similar, edge length.
+  while (estimateDensePoints(mesh, h) > kMaxAreaSamples) h *= 1.5;
+  LabelledCloud area = densify(mesh, h, std::size_t(-1));
+  const Eigen::Vector3f ez = frame.ez().cast<float>(), o = frame.origin().cast<float>();
+  for (std::size_t k = 0; k < area.size(); ++k) {
+    const Eigen::Vector3f d = area.points[k] - o;
+    if (area.normals[k].dot(d - d.dot(ez) * ez) < 0) area.normals[k] = -area.normals[k];
+  }
+  return area;
+}
 }  // namespace
 
 PackedSamples castCellRays(const LabelledMesh& mesh, const CylFrame& frame, const GridGeometry& g) {
@@ -72,12 +112,31 @@ PackedSamples castCellRays(const LabelledMesh& mesh, const CylFrame& frame, cons
       out.insert(out.end(), cell.begin(), cell.end());
     }
   }
+  const LabelledCloud area = areaSamples(mesh, frame, g, rows, row_counts);
+  const BinnedCloud bins = binCloud(area, frame, g, g.z_min, g.z_min + g.j_max * g.dz);
+  const PackedSamples& near = bins.samples;
+
+  // Packed in cell order: the cell's ray hits, then its area samples.
   std::vector<std::size_t> offsets{0};
   offsets.reserve(g.cells() + 1);
   std::vector<SurfaceSample> samples;
+  samples.reserve(near.samples().size() + g.cells());
   for (int i = 0; i < g.i_max; ++i) {
-    for (std::size_t c : row_counts[std::size_t(i)]) offsets.push_back(offsets.back() + c);
-    samples.insert(samples.end(), rows[std::size_t(i)].begin(), rows[std::size_t(i)].end());
+    std::size_t first = 0;
+    for (int j = 0; j < g.j_max; ++j) {
+      const std::size_t hits = row_counts[std::size_t(i)][std::size_t(j)];
+      samples.insert(samples.end(), rows[std::size_t(i)].begin() + std::ptrdiff_t(first),
+                     rows[std::size_t(i)].begin() + std::ptrdiff_t(first + hits));
+      first += hits;
+      const std::size_t c = g.index(i, j);
+      for (std::size_t k = near.offsets()[c]; k < near.offsets()[c + 1]; ++k) {
+        SurfaceSample a = near.samples()[k];
+        a.footprint_only = true;
+        samples.push_back(a);
+      }
+      offsets.push_back(samples.size());
+    }
+    std::vector<SurfaceSample>().swap(rows[std::size_t(i)]);
   }
   return PackedSamples(std::move(offsets), std::move(samples));
 }

@@ -11,6 +11,8 @@
 
 namespace climbcover {
 
+static_assert(sizeof(SurfaceSample) == 20, "binning budgets 20 bytes per sample");
+
 float skinReference(const std::vector<float>& skin, const GridGeometry& g, int i, int j, int reach) {
   const float own = skin[g.index(i, j)];
   if (std::isfinite(own)) return own;
@@ -68,7 +70,9 @@ SurfaceReport reduceSurface(const SampleSource& source, const LabelTable& labels
       skin.clear();
       for (const SurfaceSample& s : all) {
         switch (roles[s.label]) {
-          case SampleRole::kSkin: skin.push_back(s); break;
+          case SampleRole::kSkin:
+            if (!s.footprint_only) skin.push_back(s);
+            break;
           case SampleRole::kAttached: has_attached[std::size_t(c)] = 1; break;
           case SampleRole::kIgnored: ++unlabelled; break;
           case SampleRole::kUnknown: unknown = std::min(unknown, int(s.label)); break;

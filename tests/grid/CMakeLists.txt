@@ -9,4 +9,5 @@ climbcover_test(test_grid
     enclosure_test.cpp
     holes_test.cpp
     unfold_test.cpp
+    surface_exact_test.cpp
   LIBS climbcover_grid)

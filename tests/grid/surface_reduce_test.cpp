@@ -91,6 +91,27 @@ TEST(ReduceSurface, AttachedPointNearTheSkinIsAFootprintOnTheSkinRadius) {
   EXPECT_EQ(r.report.footprint_cells, 1u);
 }
 
+TEST(ReduceSurface, FootprintOnlySamplesNeverSetTheSkin) {
+  // The exact mode's area samples: points of a part somewhere in the cell.
+  Cells c = skin();
+  c(3, 3) = {{3.5f, label::kFuselage, {0, 1, 0}, true}};   // skin seen only by area: no surface
+  c(4, 4).push_back({3.1f, label::kWindow, {1, 0, 0}, true});  // outermost, but not the centre's
+  c(5, 5).push_back({3.05f, label::kWing, {0, 1, 0}, true});   // a wing near the skin: footprint
+  c(6, 6).push_back({3.5f, label::kWing, {0, 1, 0}, true});    // far out: dropped
+  const Reduced r = reduce(c);
+  EXPECT_EQ(r.grid.label[c.g.index(3, 3)], label::kEmpty);
+  EXPECT_TRUE(std::isnan(r.grid.radius[c.g.index(3, 3)]));
+  EXPECT_EQ(r.grid.label[c.g.index(4, 4)], label::kFuselage);
+  EXPECT_EQ(r.grid.radius[c.g.index(4, 4)], 3.0f);
+  EXPECT_EQ(r.grid.label[c.g.index(5, 5)], label::kWing);
+  EXPECT_EQ(r.grid.radius[c.g.index(5, 5)], 3.0f);
+  EXPECT_EQ(r.grid.normalAt(5, 5), Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(r.grid.label[c.g.index(6, 6)], label::kFuselage);
+  EXPECT_EQ(r.report.skin_cells, c.g.cells() - 1);
+  EXPECT_EQ(r.report.footprint_cells, 1u);
+  EXPECT_EQ(r.report.points_off_skin, 1u);
+}
+
 TEST(ReduceSurface, AttachedPointsFarOutAreDroppedDeepInsideIgnored) {
   Cells c = skin();
   c(4, 4).push_back({3.5f, label::kEngine});           // an engine on its pylon

@@ -20,7 +20,19 @@ namespace climbcover {
 struct SurfaceSample {
   float rho = 0;                                     // radius in the frame, metres
   LabelId label = label::kEmpty;
+  // A sample of a part's surface somewhere in the cell rather than at its
+  // centre (the exact mode's area samples): it may make an attached part's
+  // footprint but never sets the skin's R (surface_reduce.hpp). Sits in the
+  // padding after `label`: a sample stays 20 bytes.
+  bool footprint_only = false;
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // mesh coordinates; zero when unknown
+
+  SurfaceSample() = default;
+  // {rho, label, normal} as before the flag existed, so the flag can stay in
+  // the padding without reordering the fields every caller names.
+  SurfaceSample(float rho_, LabelId label_, const Eigen::Vector3f& normal_ = Eigen::Vector3f::Zero(),
+                bool footprint_only_ = false)
+      : rho(rho_), label(label_), footprint_only(footprint_only_), normal(normal_) {}
 };
 
 struct CellValue {

@@ -9,8 +9,9 @@
 // pylons...), in two passes:
 //
 //  1. Skin: each cell reduced over its skin samples only (non-attached,
-//     non-empty labels) with the paper's rule. This is the local skin radius.
-//  2. Footprints: an attached sample is kept only when its radius is within
+//     non-empty labels, not footprint_only) with the paper's rule. This is
+//     the local skin radius.
+//  2. Footprints: an attached sample (footprint_only or not) is kept only when its radius is within
 //     attach_tol of the local skin radius: the cell's own skin radius, or,
 //     for a cell without skin, the inverse-distance-weighted mean of the
 //     nearest skin cell found in each of the four grid directions within
