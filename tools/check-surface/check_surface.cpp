@@ -163,21 +163,21 @@ int run(int argc, char** argv) {
   list("farthest cells", [](const CellCheck& c) { return c.distance; });
   list("largest normal angles", [](const CellCheck& c) { return c.angle; });
 
-  // Where the cells beyond 1 mm are: by eighth of the grid's length and
-  // by side (theta quadrant centred on top, right, bottom, left).
+  // Where the bad cells are: by eighth of the grid's length and by theta
+  // quadrant (centred on +90, the crown, +-180, -90, the belly, and 0).
   auto where = [&](const char* title, auto bad) {
     std::size_t by_length[8] = {}, by_side[4] = {}, n = 0;
     for (const CellCheck& c : checks) {
       if (!bad(c)) continue;
       ++n;
       ++by_length[std::min(7, c.j * 8 / g.j_max)];
-      const double t = std::remainder(g.theta(c.i) - M_PI / 2, 2 * M_PI);  // 0 on top, growing to the left
+      const double t = std::remainder(g.theta(c.i) - M_PI / 2, 2 * M_PI);  // 0 at the crown, pi/2 at +-180
       ++by_side[(int(std::floor((t + M_PI / 4) / (M_PI / 2))) + 4) % 4];
     }
     std::printf("\n%s: %zu\n  by eighth of the length (nose to tail):", title, n);
     for (std::size_t k : by_length) std::printf(" %zu", k);
-    std::printf("\n  by side: top %zu, left %zu, bottom %zu, right %zu\n", by_side[0], by_side[1], by_side[2],
-                by_side[3]);
+    std::printf("\n  by theta quadrant: crown (+90) %zu, +-180 side %zu, belly (-90) %zu, 0 side %zu\n", by_side[0],
+                by_side[1], by_side[2], by_side[3]);
   };
   where("cells beyond 1 mm", [](const CellCheck& c) { return c.distance > 1e-3; });
   where("cells whose normal is more than 10 deg off", [](const CellCheck& c) { return c.angle > 10; });
