@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "large_buffer.hpp"
+
 namespace climbcover::detail {
 
 template <class Node, class Worse>
@@ -38,13 +40,13 @@ class BucketQueue {
     const double x = (n.f - base_) * inv_width_;
     const std::size_t b = x > 0 ? (x < double(kMaxBuckets - 1) ? std::size_t(x) : kMaxBuckets - 1) : 0;
     if (b <= current_) {
-      heap_.push_back(n);
+      pushLarge(heap_, n);
       std::push_heap(heap_.begin(), heap_.end(), Worse{});
       return;
     }
     if (b >= head_.size()) head_.resize(std::max(b + 1, 2 * head_.size()), kNone);
     if (b >= used_) used_ = b + 1;
-    pool_.push_back({n, head_[b]});
+    pushLarge(pool_, Link{n, head_[b]});
     head_[b] = std::uint32_t(pool_.size() - 1);
   }
 
@@ -52,7 +54,7 @@ class BucketQueue {
   bool pop(Node& out) {
     while (heap_.empty()) {
       if (++current_ >= used_) return false;
-      for (std::uint32_t k = head_[current_]; k != kNone; k = pool_[k].next) heap_.push_back(pool_[k].node);
+      for (std::uint32_t k = head_[current_]; k != kNone; k = pool_[k].next) pushLarge(heap_, pool_[k].node);
       head_[current_] = kNone;
       std::make_heap(heap_.begin(), heap_.end(), Worse{});
     }

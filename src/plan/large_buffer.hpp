@@ -9,6 +9,7 @@
 // and only then fill them. They are a no-op on small arrays and on systems
 // without madvise.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
@@ -27,6 +28,22 @@ void assignLarge(std::vector<T>& v, std::size_t n, const T& value) {
   v.reserve(n);  // a fresh block from the allocator, not yet touched
   adviseHugePages(v.data(), n * sizeof(T));
   v.assign(n, value);
+}
+
+// v.push_back(x), growing the storage (doubling) into advised memory: for
+// buffers that grow to tens of megabytes inside a search, where the copies
+// and page faults of ordinary vector growth cost as much as the search.
+template <class T>
+void pushLarge(std::vector<T>& v, const T& x) {
+  if (v.size() == v.capacity()) {
+    std::vector<T> bigger;
+    const std::size_t n = std::max<std::size_t>(4096, 2 * v.capacity());
+    bigger.reserve(n);
+    adviseHugePages(bigger.data(), n * sizeof(T));
+    bigger.assign(v.begin(), v.end());
+    v.swap(bigger);
+  }
+  v.push_back(x);
 }
 
 // A zero-filled array of trivial T, advised before it is first touched:
