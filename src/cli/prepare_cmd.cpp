@@ -28,10 +28,10 @@ void addCommonOptions(CLI::App* sub, PrepareOptions& o) {
   sub->add_option("--dz", o.s.unfold.dz, "Axial resolution in metres")->capture_default_str();
   sub->add_option("--max-edge", o.s.max_edge,
                   "Densify: split edges longer than this (m); default half the smaller of dz and rho_max*dtheta");
-  sub->add_option("--axis", o.axis, "Fuselage axis: auto (principal direction), x, -x, y, -y, z, -z or ax,ay,az")
+  sub->add_option("--axis", o.axis, "Fuselage axis: auto (the barrel's axis, fitted to cross-section centres), x, -x, y, -y, z, -z or ax,ay,az")
       ->capture_default_str();
   sub->add_option("--up", o.up, "Up direction x,y,z (default +y, or +z when the axis is along y)");
-  sub->add_option("--origin", o.origin, "A point x,y,z on the axis (default: centroid of the fuselage points)");
+  sub->add_option("--origin", o.origin, "A point x,y,z on the axis (default: on the barrel's centre line)");
   sub->add_option("--max-triangles", o.s.max_triangles, "Refuse meshes with more triangles")->capture_default_str();
 }
 

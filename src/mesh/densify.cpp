@@ -16,7 +16,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "climbcover/core/error.hpp"
 
@@ -76,7 +76,11 @@ LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max
   // where both sides sample the edge alike) are kept once.
   std::vector<std::vector<std::size_t>> by_part(mesh.parts.size());
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) by_part[mesh.face_part[f]].push_back(f);
-  std::unordered_set<Eigen::Vector3f, PointHash> seen;
+  // Point -> its index in the cloud, so a point shared by several faces
+  // (a vertex, or an edge point both sides sample alike) is kept once with
+  // the mean of their normals: at a facet edge, the outermost point then
+  // carries the edge's normal, not one facet's.
+  std::unordered_map<Eigen::Vector3f, std::size_t, PointHash> seen;
   for (std::size_t p = 0; p < by_part.size(); ++p) {
     seen.clear();
     const LabelId label = mesh.parts[p].label;
@@ -96,31 +100,38 @@ LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max
       // The face's own normal: exact for a mesh, where PCA over neighbours
       // would blur it across creases (winding is fixed to outward later).
       const Eigen::Vector3f normal = fn.norm() > 0 ? Eigen::Vector3f(fn.normalized().cast<float>()) : Eigen::Vector3f::Zero();
+      auto emit = [&](const Eigen::Vector3f& q) {
+        const auto [it, fresh] = seen.try_emplace(q, cloud.points.size());
+        if (fresh) {
+          cloud.points.push_back(q);
+          cloud.labels.push_back(label);
+          cloud.normals.push_back(normal);
+        } else {
+          // Windings may disagree in a soup: add the normal facing the same way.
+          Eigen::Vector3f& n = cloud.normals[it->second];
+          n += n.dot(normal) < 0 ? Eigen::Vector3f(-normal) : normal;
+        }
+      };
       for (int s = 0; s <= n1; ++s) {
         // t/n2 <= 1 - s/n1, in integers to avoid rounding at the far edge.
         const int t_max = int((std::int64_t(n1 - s) * n2) / n1);
         for (int u = 0; u <= t_max; ++u) {
           const Eigen::Vector3f q = (c + ca * (double(s) / n1) + cb * (double(u) / n2)).cast<float>();
-          if (!seen.insert(q).second) continue;
-          cloud.points.push_back(q);
-          cloud.labels.push_back(label);
-          cloud.normals.push_back(normal);
+          emit(q);
         }
         // The far edge itself (s/n1 + t/n2 == 1) when the lattice misses it.
         if ((std::int64_t(n1 - s) * n2) % n1 != 0) {
           const double tt = double(n1 - s) / n1;
           const Eigen::Vector3f q = (c + ca * (double(s) / n1) + cb * tt).cast<float>();
-          if (seen.insert(q).second) {
-            cloud.points.push_back(q);
-            cloud.labels.push_back(label);
-            cloud.normals.push_back(normal);
-          }
+          emit(q);
         }
       }
     }
     if (cloud.points.size() > max_points)
       throw InputError("--max-edge", "densifying made more than " + std::to_string(max_points) + " points");
   }
+  for (auto& n : cloud.normals)
+    if (n.norm() > 0) n.normalize();
   st.output_points = cloud.points.size();
   if (stats) *stats = st;
   return cloud;
