@@ -2,6 +2,7 @@
 #include "climbcover/cloud/cloud_io.hpp"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -56,9 +57,15 @@ std::size_t typeSize(std::uint8_t type) {
   }
 }
 
+// PCL prints its own warnings and errors on stderr (one line per PLY
+// property it skips, for instance); ours already name the file and say what
+// is wrong, so PCL is kept quiet.
+void quietPcl() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+
 }  // namespace
 
 LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, std::size_t max_points) {
+  quietPcl();
   const std::string name = file.string();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(name, "no such file");
@@ -137,6 +144,7 @@ LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, 
 }
 
 void writeLabelledCloud(const fs::path& file, const LabelledCloud& cloud) {
+  quietPcl();
   const std::string ext = lowerExt(file);
   if (ext != ".pcd" && ext != ".ply") throw InputError(file.string(), "cloud output must end in .pcd or .ply");
   const fs::path tmp = file.parent_path() / ("." + file.filename().string() + ".tmp");
