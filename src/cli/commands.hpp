@@ -20,6 +20,7 @@ void addPrepare(CLI::App& app, Output& out);  // also adds `densify`
 void addInfo(CLI::App& app, Output& out);
 void addPlan(CLI::App& app, Output& out);
 void addDemo(CLI::App& app, Output& out);
+void addLabels(CLI::App& app, Output& out);  // labels export / import
 // Commands added by later stages register here too (one line each in main.cpp).
 
 }  // namespace climbcover::cli

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   cli::addInfo(app, out);
   cli::addPlan(app, out);
   cli::addDemo(app, out);
+  cli::addLabels(app, out);
 
   try {
     app.parse(argc, argv);

@@ -5,7 +5,8 @@ add_library(climbcover_io STATIC
   grid_json.cpp
   layers_io.cpp
   image_probe.cpp
+  label_image.cpp
   sha256.cpp
   summary.cpp
 )
-target_link_libraries(climbcover_io PUBLIC climbcover_core nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+target_link_libraries(climbcover_io PUBLIC climbcover_core nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
