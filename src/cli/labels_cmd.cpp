@@ -41,6 +41,7 @@ void runImport(const LabelsOptions& o, const Output& out) {
     line += "); " + o.dir + " updated";
   }
   if (o.snap) line += "; --snap moved " + std::to_string(r.snapped) + " pixel(s)";
+  if (r.majority) line += " and decided " + std::to_string(r.majority) + " mixed block(s) by their most common colour";
   if (r.transparent) line += "; " + std::to_string(r.transparent) + " transparent cell(s) kept their label";
   out.progress(line);
 }

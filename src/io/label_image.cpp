@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
@@ -149,6 +150,10 @@ ExportedFiles exportLabelImage(const GridAssets& grid, const fs::path& image, in
   const fs::path stem = image.parent_path() / image.stem();
   f.palette = fs::path(stem.string() + ".gpl");
   f.legend = fs::path(stem.string() + "-legend.png");
+  // `-o edits/labels.png` into a folder that does not exist yet is normal.
+  std::error_code ec;
+  if (!f.image.parent_path().empty()) fs::create_directories(f.image.parent_path(), ec);
+  if (ec) throw InputError(f.image.parent_path().string(), "cannot create the folder: " + ec.message());
   // Encode all three before writing any, so a bug cannot leave one behind.
   const std::string png = encodeLabelImage(grid, scale);
   const std::string gpl = labelPaletteGpl(grid.labels, "climbcover labels");
@@ -220,20 +225,30 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
 
   const int s = out.scale;
   out.label = cur.label;
+  std::vector<int> votes;  // --snap: label (or kClear) -> pixels in the block
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
-      const int v = id[std::size_t(i) * s * w + std::size_t(j) * s];
-      for (int a = 0; a < s; ++a)
-        for (int b = 0; b < s; ++b) {
-          const std::size_t k = (std::size_t(i) * s + a) * w + std::size_t(j) * s + b;
-          if (id[k] != v)
-            throw InputError(source, "cell (row " + std::to_string(i) + ", column " + std::to_string(j) +
-                                         ") is the " + std::to_string(s) + " x " + std::to_string(s) +
-                                         " block at pixels rows " + std::to_string(i * s) + "-" +
-                                         std::to_string(i * s + s - 1) + ", columns " + std::to_string(j * s) + "-" +
-                                         std::to_string(j * s + s - 1) + ", which mixes colours; " +
-                                         "paint each block in one colour");
-        }
+      int v = id[std::size_t(i) * s * w + std::size_t(j) * s];
+      bool mixed = false;
+      for (int a = 0; a < s && !mixed; ++a)
+        for (int b = 0; b < s && !mixed; ++b)
+          mixed = id[(std::size_t(i) * s + a) * w + std::size_t(j) * s + b] != v;
+      if (mixed && !snap)
+        throw InputError(source, "cell (row " + std::to_string(i) + ", column " + std::to_string(j) + ") is the " +
+                                     std::to_string(s) + " x " + std::to_string(s) + " block at pixels rows " +
+                                     std::to_string(i * s) + "-" + std::to_string(i * s + s - 1) + ", columns " +
+                                     std::to_string(j * s) + "-" + std::to_string(j * s + s - 1) +
+                                     ", which mixes colours; paint each block in one colour (or use --snap)");
+      if (mixed) {
+        // An anti-aliased stroke across a scaled image leaves blocks that
+        // are mixed even after snapping; --snap exists for exactly those
+        // edges, so the block takes its most common colour (ties: lower id).
+        votes.assign(kClear + 1, 0);
+        for (int a = 0; a < s; ++a)
+          for (int b = 0; b < s; ++b) ++votes[std::size_t(id[(std::size_t(i) * s + a) * w + std::size_t(j) * s + b])];
+        v = int(std::max_element(votes.begin(), votes.end()) - votes.begin());
+        ++out.majority;
+      }
       if (v == kClear) ++out.transparent;
       else out.label[g.index(i, j)] = LabelId(v);
     }
@@ -262,6 +277,7 @@ ImportResult importLabelImage(const fs::path& dir, const fs::path& image, bool s
   r.scale = d.scale;
   r.snapped = d.snapped;
   r.transparent = d.transparent;
+  r.majority = d.majority;
   for (std::size_t k = 0; k < d.label.size(); ++k)
     if (d.label[k] != a.grid.label[k]) {
       ++r.changed;

@@ -137,6 +137,16 @@ TEST(LabelImage, MixedBlockIsRefused) {
   expectInputError([&] { f.import(); }, {f.image.string(), "cell (row 7, column 5)", "rows 14-15, columns 10-11",
                                          "mixes colours"});
   f.expectUnchanged();
+  // --snap (meant for anti-aliased edges) lets a mixed block take its most
+  // common colour: 3 of its 4 pixels hatch -> hatch.
+  m.at<cv::Vec3b>(7 * 2, 5 * 2) = kHatchBgr;
+  m.at<cv::Vec3b>(7 * 2 + 1, 5 * 2 + 1) = kHatchBgr;
+  f.write(m);
+  const io::ImportResult r = f.import(true);
+  EXPECT_EQ(r.majority, 1u);
+  EXPECT_EQ(r.snapped, 0u);
+  EXPECT_EQ(r.per_label, (std::map<std::string, std::size_t>{{"hatch", 1}}));
+  EXPECT_EQ(io::readAssets(f.assets).grid.label[f.a.grid.geometry.index(7, 5)], label::kHatch);
 }
 
 TEST(LabelImage, UnknownColoursAreRefusedWithCountAndFirstOffenders) {
@@ -251,8 +261,7 @@ void runLabels(std::vector<std::string> args) {
 
 TEST(LabelsCommand, ExportImportAndRefusalNamingTheFile) {
   Fixture f;
-  const fs::path out = f.t / "cli" / "l.png";
-  fs::create_directories(out.parent_path());
+  const fs::path out = f.t / "cli" / "l.png";  // its folder does not exist yet: export creates it
   runLabels({"export", f.assets.string(), "-o", out.string(), "--scale", "2"});
   EXPECT_TRUE(fs::exists(f.t / "cli" / "l.gpl"));
   EXPECT_TRUE(fs::exists(f.t / "cli" / "l-legend.png"));

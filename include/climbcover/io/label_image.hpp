@@ -9,8 +9,10 @@
 //   the import fails with the count and the first few (row, column, colour)
 //   and changes nothing. With `snap`, unknown colours take the nearest label
 //   colour (squared RGB distance; ties go to the lower id) and the number of
-//   pixels moved is reported. Snapping happens per pixel, before the block
-//   check, so a block is "one colour" after snapping.
+//   pixels moved is reported. Snapping happens per pixel; then, on a scaled
+//   image, a block that is still mixed (an anti-aliased edge across it)
+//   takes its most common colour, and the number of such blocks is
+//   reported. Without snap a mixed block is refused.
 // - alpha: a pixel with alpha 0 keeps the cell's current label (paint on a
 //   transparent layer); any other alpha counts as opaque, because editors
 //   leave partly transparent pixels at brush edges whose colour is meant.
@@ -58,6 +60,7 @@ struct DecodedLabelImage {
   int scale = 1;
   std::size_t snapped = 0;      // pixels whose colour --snap moved
   std::size_t transparent = 0;  // cells that kept their label through alpha 0
+  std::size_t majority = 0;     // --snap: mixed blocks decided by their most common colour
 };
 // Decodes an edited label image against the current grid (its size, table
 // and labels for transparent cells). Throws InputError naming `source`.
@@ -67,7 +70,7 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
 struct ImportResult {
   std::size_t changed = 0;                       // cells whose label changed
   std::map<std::string, std::size_t> per_label;  // new label name -> cells changed to it
-  std::size_t snapped = 0, transparent = 0;
+  std::size_t snapped = 0, transparent = 0, majority = 0;
   int scale = 1;
   bool written = false;  // false when no cell changed: the folder is untouched
 };
