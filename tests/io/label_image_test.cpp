@@ -198,6 +198,13 @@ TEST(LabelImage, GreyPngIsReadAsGreyRgb) {
   const io::AssetsFile b = io::readAssets(f.assets);
   EXPECT_EQ(b.grid.label[b.grid.geometry.index(3, 3)], label::kEngine);
   EXPECT_EQ(b.grid.label[b.grid.geometry.index(10, 10)], label::kEmpty);
+  // Grey + alpha, all alpha 0 (hand-made: OpenCV cannot write it): no change.
+  const auto now = bytesOf(f.assets);
+  io::writeFile(f.image, iotest::handPng(25, 40, 8, 4, 50, 0));
+  const io::ImportResult r = f.import();
+  EXPECT_FALSE(r.written);
+  EXPECT_EQ(r.transparent, 40u * 25u);
+  EXPECT_EQ(bytesOf(f.assets), now);
 }
 
 TEST(LabelImage, PalettePngIsExpandedToRgb) {
