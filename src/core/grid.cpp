@@ -25,6 +25,17 @@ bool GridGeometry::operator==(const GridGeometry& o) const {
          z_min == o.z_min;
 }
 
+GridGeometry GridGeometry::ring(int i_max, int j_max, double dz, double z_min, double theta_min) {
+  GridGeometry g;
+  g.i_max = i_max;
+  g.j_max = j_max;
+  g.dtheta = 2 * M_PI / i_max;
+  g.dz = dz;
+  g.theta_min = theta_min;
+  g.z_min = z_min;
+  return g;
+}
+
 void GridAssets::resize(const GridGeometry& g) {
   geometry = g;
   label.assign(g.cells(), label::kEmpty);

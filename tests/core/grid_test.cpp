@@ -8,14 +8,7 @@ using namespace climbcover;
 
 namespace {
 GridGeometry make() {
-  GridGeometry g;
-  g.i_max = 100;
-  g.j_max = 7;
-  g.dtheta = 2 * M_PI / 100;
-  g.dz = 0.24;
-  g.theta_min = -M_PI;
-  g.z_min = -1;
-  return g;
+  return GridGeometry::ring(100, 7, 0.24, -1.0);
 }
 }  // namespace
 

@@ -13,12 +13,7 @@ namespace {
 // A grid drawn as text, one string per row (theta), one character per column:
 // '.' fuselage, 'W' wing, 'F' rear stabilizer, 'H' hatch, ' ' empty.
 GridAssets draw(const std::vector<std::string>& rows) {
-  GridGeometry g;
-  g.i_max = int(rows.size());
-  g.j_max = int(rows[0].size());
-  g.dtheta = 2 * M_PI / g.i_max;
-  g.dz = 0.24;
-  g.theta_min = -M_PI;
+  const GridGeometry g = GridGeometry::ring(int(rows.size()), int(rows[0].size()), 0.24);
   GridAssets a;
   a.resize(g);
   for (int i = 0; i < g.i_max; ++i)

@@ -15,12 +15,7 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // 40 x 30 fuselage cells with R linear in i and j, normal +z.
 GridAssets linear() {
-  GridGeometry g;
-  g.i_max = 40;
-  g.j_max = 30;
-  g.dtheta = 2 * M_PI / 40;
-  g.dz = 0.24;
-  g.theta_min = -M_PI;
+  const GridGeometry g = GridGeometry::ring(40, 30, 0.24);
   GridAssets a;
   a.resize(g);
   for (int i = 0; i < g.i_max; ++i)

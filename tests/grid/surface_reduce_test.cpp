@@ -16,14 +16,7 @@ namespace {
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 GridGeometry small() {
-  GridGeometry g;
-  g.i_max = 10;
-  g.j_max = 8;
-  g.dtheta = 2 * M_PI / 10;
-  g.dz = 1;
-  g.theta_min = -M_PI;
-  g.z_min = 0;
-  return g;
+  return GridGeometry::ring(10, 8, 1.0);
 }
 
 // Samples per cell, flattened into a PackedSamples on demand.

@@ -14,14 +14,7 @@
 namespace climbcover::testing {
 
 inline GridGeometry makeGeometry(int i_max, int j_max, double dz = 0.24) {
-  GridGeometry g;
-  g.i_max = i_max;
-  g.j_max = j_max;
-  g.dtheta = 2 * M_PI / i_max;
-  g.dz = dz;
-  g.theta_min = -M_PI;
-  g.z_min = 0;
-  return g;
+  return GridGeometry::ring(i_max, j_max, dz);
 }
 
 // A fuselage cylinder of radius `radius` about the z axis, all fuselage.

@@ -7,6 +7,7 @@
 // Theta periodicity lives here and only here (wrapRow / seamStep); every
 // stage that needs to know whether two rows touch asks this class.
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -51,6 +52,10 @@ struct GridGeometry {
   int colOf(double axial) const;
 
   bool operator==(const GridGeometry& o) const;
+
+  // A grid that closes on itself: dtheta = 2 pi / i_max exactly, the seam at
+  // theta_min (default -pi, the paper's).
+  static GridGeometry ring(int i_max, int j_max, double dz, double z_min = 0, double theta_min = -M_PI);
 };
 
 // Layers that share one GridGeometry (the paper's R, G, N). Row-major,
