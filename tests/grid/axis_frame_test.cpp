@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/error_of.hpp"
+
 #include <cmath>
 #include <functional>
 #include <string>
@@ -9,6 +11,7 @@
 #include "climbcover/core/error.hpp"
 
 using namespace climbcover;
+using climbcover::test::errorOf;
 
 namespace {
 
@@ -32,15 +35,6 @@ LabelledCloud tube(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, i
         c.labels.push_back(label::kNose);
       }
   return c;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

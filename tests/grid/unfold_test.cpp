@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/error_of.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -22,6 +24,7 @@
 #endif
 
 using namespace climbcover;
+using climbcover::test::errorOf;
 
 namespace {
 
@@ -88,15 +91,6 @@ LabelId labelAt(const GridAssets& g, int i, int j) { return g.label[g.geometry.i
 
 // Angular distance between two angles, in [0, pi].
 double angleBetween(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 
