@@ -57,7 +57,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
     const fs::path target = dir / (order == PlanOrder::areas ? "plan" : "plan-none");
     out.progress("demo: plan --order " + std::string(name(order)) + " -> " + target.string());
     const Plan p = plan(prepared.assets.grid, s);
-    io::writePlan(target, prepared.assets.grid, p, {});
+    io::PlanOutputOptions po;
+    po.assets_dir = dir / "assets";
+    io::writePlan(target, prepared.assets.grid, p, po);
     rows.push_back({order == PlanOrder::areas ? "with sorting by areas" : "without sorting by areas", p.stats});
   }
   const GridGeometry& g = prepared.assets.grid.geometry;

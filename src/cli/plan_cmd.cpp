@@ -88,7 +88,10 @@ void runPlan(const PlanOptions& o, const Output& out) {
   reportUnreachable(a.grid.geometry, p);
   out.progress("write: " + o.output);
   const auto t0 = std::chrono::steady_clock::now();
-  io::writePlan(o.output, a.grid, p, {o.timings});
+  io::PlanOutputOptions po;
+  po.timings = o.timings;
+  po.assets_dir = o.assets;
+  io::writePlan(o.output, a.grid, p, po);
   const double write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!out.quiet) printSummary(a.grid.geometry, p, o, write_ms);
   std::cout << o.output << "\n";

@@ -7,6 +7,7 @@ add_library(climbcover_export STATIC
   path_ply.cpp
   plan_png.cpp
   write_plan.cpp
+  plan_folder.cpp
 )
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json

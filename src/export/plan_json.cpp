@@ -7,6 +7,8 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
   nlohmann::ordered_json j;
   j["format"] = kPlanFormat;
   j["version"] = kPlanVersion;
+  if (!options.assets_path.empty())
+    j["assets"] = {{"path", options.assets_path}, {"grid_sha256", options.assets_grid_sha256}};
   j["order"] = std::string(name(p.order));
   j["delta_j"] = p.delta_j;
   j["sensor_width"] = p.sensor_width;

@@ -3,6 +3,7 @@
 #include "climbcover/export/path_csv.hpp"
 #include "climbcover/export/path_ply.hpp"
 #include "climbcover/export/plan_png.hpp"
+#include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 
 namespace climbcover::io {
@@ -11,7 +12,17 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
                const PlanOutputOptions& options) {
   // Encode first: a failure here leaves nothing behind.
   const std::string csv = pathCsv(assets.geometry, plan);
-  const std::string json = planJsonText(assets.geometry, plan, {options.timings});
+  PlanJsonOptions json_options;
+  json_options.timings = options.timings;
+  if (!options.assets_dir.empty()) {
+    // Relative, so that a plan folder and its assets move together; generic
+    // separators, so that the file does not depend on the platform.
+    namespace fs = std::filesystem;
+    const fs::path rel = fs::weakly_canonical(options.assets_dir).lexically_relative(fs::weakly_canonical(dir));
+    json_options.assets_path = rel.empty() ? fs::absolute(options.assets_dir).generic_string() : rel.generic_string();
+    json_options.assets_grid_sha256 = sha256FileHex(options.assets_dir / "grid.json");
+  }
+  const std::string json = planJsonText(assets.geometry, plan, json_options);
   const std::string png = planPng(assets, plan);
   const std::string ply = pathPly(plan);
   AtomicDir out(dir);

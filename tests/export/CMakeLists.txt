@@ -6,5 +6,6 @@ climbcover_test(test_export
     path_ply_test.cpp
     plan_png_test.cpp
     write_plan_test.cpp
+    plan_folder_test.cpp
   LIBS climbcover_export opencv_imgcodecs)
 target_include_directories(test_export PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan)

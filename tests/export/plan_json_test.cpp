@@ -54,7 +54,9 @@ TEST(PlanJson, HoldsTheStatisticsInOrder) {
 TEST(PlanJson, TimingsOnlyWhenAsked) {
   const GridAssets a = exportAssets();
   const Plan p = exportPlan(a);
-  const nlohmann::ordered_json j = io::planJson(a.geometry, p, {true});
+  io::PlanJsonOptions timed;
+  timed.timings = true;
+  const nlohmann::ordered_json j = io::planJson(a.geometry, p, timed);
   ASSERT_TRUE(j.contains("timings_ms"));
   std::vector<std::string> keys;
   for (auto it = j["timings_ms"].begin(); it != j["timings_ms"].end(); ++it) keys.push_back(it.key());

@@ -55,7 +55,9 @@ TEST(WritePlan, IdenticalInputsGiveIdenticalBytes) {
     EXPECT_EQ(io::readFile(d1 / f), io::readFile(d2 / f)) << f;
   // With the timings asked for, only plan.json may differ.
   const fs::path d3 = scratch("timed");
-  io::writePlan(d3, a, exportPlan(a), {true});
+  io::PlanOutputOptions timed;
+  timed.timings = true;
+  io::writePlan(d3, a, exportPlan(a), timed);
   EXPECT_TRUE(nlohmann::json::parse(io::readFile(d3 / io::kPlanJsonFile)).contains("timings_ms"));
   EXPECT_EQ(io::readFile(d1 / io::kPathPlyFile), io::readFile(d3 / io::kPathPlyFile));
 }

@@ -1,6 +1,8 @@
 // plan.json (plan output version 1): the plan's settings and statistics.
 //
-//   {"format": "climbcover-plan", "version": 1, "order", "delta_j",
+//   {"format": "climbcover-plan", "version": 1,
+//    "assets": {"path", "grid_sha256"}   (when known, see plan_folder.hpp),
+//    "order", "delta_j",
 //    "sensor_width", "start": {"i", "j"}, "areas", "segments",
 //    "inspection_cells", "connecting_cells", "inspection_length_m",
 //    "connecting_length_m", "path_length_m",
@@ -30,6 +32,9 @@ inline constexpr int kPlanVersion = 1;
 
 struct PlanJsonOptions {
   bool timings = false;  // add "timings_ms" (makes the file differ between runs)
+  // "assets": the assets folder relative to the plan folder (generic form)
+  // and the sha256 of its grid.json. Left out when assets_path is empty.
+  std::string assets_path, assets_grid_sha256;
 };
 
 nlohmann::ordered_json planJson(const GridGeometry& geometry, const Plan& plan, const PlanJsonOptions& options = {});

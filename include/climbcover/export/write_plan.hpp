@@ -12,6 +12,10 @@ namespace climbcover::io {
 
 struct PlanOutputOptions {
   bool timings = false;  // "timings_ms" in plan.json
+  // The folder `assets` was read from (or written to). When given, plan.json
+  // records it relative to the plan folder, with its grid.json's sha256, so
+  // that render and track can find the assets again (plan_folder.hpp).
+  std::filesystem::path assets_dir;
 };
 
 inline constexpr const char* kPathCsvFile = "path.csv";
