@@ -1,0 +1,11 @@
+climbcover_test(test_track
+  SOURCES
+    pose_test.cpp
+    planar_state_test.cpp
+    surface_test.cpp
+    unicycle_test.cpp
+    sensor_sweep_test.cpp
+    simulation_test.cpp
+    track_files_test.cpp
+  LIBS climbcover_track nlohmann_json::nlohmann_json)
+target_include_directories(test_track PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan ${PROJECT_SOURCE_DIR}/tests/export)
