@@ -27,13 +27,17 @@ class Tracker {
     const GridGeometry& g = assets.geometry;
     if (!(s.dt > 0) || !std::isfinite(s.dt)) throw InputError("--dt", "must be a positive time step in seconds");
     if (s.every < 1) throw InputError("--every", "must be at least 1");
+    // The discrete heading loop e <- (1 - K dt) e diverges for K dt >= 2.
+    if (!(s.controller.gain * s.dt < 2))
+      throw InputError("--gain", "times --dt must stay below 2, or the heading error grows every step (gain " +
+                                     std::to_string(s.controller.gain) + " 1/s, dt " + std::to_string(s.dt) + " s)");
     if (!(s.reach >= 0) || !std::isfinite(s.reach)) throw InputError("--reach", "must be a distance >= 0 in metres");
     if (plan.waypoints.empty()) throw InputError("plan", "has no waypoints to track");
     reach_ = s.reach > 0 ? s.reach : s.controller.speed * s.dt;
     for (const Waypoint& w : plan.waypoints) targets_.push_back(waypointTarget(assets, w.cell));
     double rho_min = std::numeric_limits<double>::infinity();
     for (const auto& t : targets_) rho_min = std::min(rho_min, t.rho);
-    const double width = s.sensor_width > 0 ? s.sensor_width : plan.sensor_width;
+    const double width = s.sensor_width != 0 ? s.sensor_width : plan.sensor_width;
     sweep_.emplace_back(g, width, rho_min);
     sweep_.emplace_back(g, width, rho_min);
     result_.sensor_width = width;
