@@ -8,7 +8,8 @@ add_library(climbcover_export STATIC
   plan_png.cpp
   write_plan.cpp
   plan_folder.cpp
+  poses_csv.cpp
 )
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE climbcover_track opencv_core opencv_imgproc opencv_imgcodecs)

@@ -3,6 +3,7 @@
 #include "climbcover/export/path_csv.hpp"
 #include "climbcover/export/path_ply.hpp"
 #include "climbcover/export/plan_png.hpp"
+#include "climbcover/export/poses_csv.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 
@@ -25,11 +26,13 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
   const std::string json = planJsonText(assets.geometry, plan, json_options);
   const std::string png = planPng(assets, plan);
   const std::string ply = pathPly(plan);
+  const std::string poses = posesCsv(assets, plan);
   AtomicDir out(dir);
   writeFile(out.path() / kPathCsvFile, csv);
   writeFile(out.path() / kPlanJsonFile, json);
   writeFile(out.path() / kPlanPngFile, png);
   writeFile(out.path() / kPathPlyFile, ply);
+  writeFile(out.path() / kPosesCsvFile, poses);
   out.commit();
 }
 

@@ -7,5 +7,6 @@ climbcover_test(test_track
     sensor_sweep_test.cpp
     simulation_test.cpp
     track_files_test.cpp
-  LIBS climbcover_track nlohmann_json::nlohmann_json)
+    poses_csv_test.cpp
+  LIBS climbcover_track climbcover_export nlohmann_json::nlohmann_json)
 target_include_directories(test_track PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan ${PROJECT_SOURCE_DIR}/tests/export)
