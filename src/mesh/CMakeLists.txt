@@ -3,6 +3,7 @@
 add_library(climbcover_mesh STATIC
   rules.cpp
   mesh_import.cpp
+  ply_check.cpp
   soup_repair.cpp
   densify.cpp
 )

@@ -7,10 +7,13 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <system_error>
 
 #include "climbcover/core/error.hpp"
+#include "climbcover/io/atomic_dir.hpp"
+#include "ply_check.hpp"
 #include "soup_repair.hpp"
 
 namespace climbcover {
@@ -98,11 +101,37 @@ LabelledMesh importMesh(const std::filesystem::path& file, const Rules& rules, c
   if (std::filesystem::is_directory(file, ec)) throw InputError(name, "is a folder, not a mesh file");
   if (std::filesystem::file_size(file, ec) == 0) throw InputError(name, "is empty (0 bytes)");
 
+  {
+    // assimp's PLY reader hangs or aborts on truncated files (ply_check.hpp).
+    char head[4] = {};
+    std::ifstream in(file, std::ios::binary);
+    in.read(head, 4);
+    if (detail::looksLikePly(std::string(head, std::size_t(in.gcount())))) detail::checkPly(io::readFile(file), name);
+  }
+
   Assimp::Importer importer;
   // Lines and points carry no surface: drop them while reading.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  // Read without post-processing, then set each mesh's primitive types from
+  // its faces before validating and triangulating: some readers (PLY cut
+  // inside its faces) report polygons they do not hold, and assimp's
+  // triangulation then fails an assertion that aborts the process.
+  const aiScene* scene = importer.ReadFile(name, 0);
+  if (scene && scene->mMeshes) {
+    for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+      aiMesh* mesh = scene->mMeshes[k];
+      if (!mesh || !mesh->mFaces) continue;  // left to validation
+      unsigned types = 0;
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const unsigned n = mesh->mFaces[f].mNumIndices;
+        types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE
+                : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+      }
+      mesh->mPrimitiveTypes = types;
+    }
+  }
+  if (scene) scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
+  if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     std::string why = importer.GetErrorString();
     throw InputError(name, "cannot read mesh" + (why.empty() ? std::string() : ": " + why));
