@@ -1,13 +1,17 @@
 #include "climbcover/io/atomic_dir.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>  // renameat2
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "climbcover/core/error.hpp"
 
@@ -21,6 +25,38 @@ fs::path siblingTemp(const fs::path& target, const char* what) {
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
   return parent / ("." + target.filename().string() + "." + what + "-" + std::to_string(::getpid()) + "-" +
                    std::to_string(counter++));
+}
+
+// Leftovers of a run killed (SIGKILL, power loss) while writing `target`:
+// `.<name>.tmp-<pid>-<n>` (a half-written folder or file, or after an
+// exchange the previous one) and `.<name>.old-<pid>-<n>` (the previous
+// folder moved aside, see commit's fallback). Those of a process that no
+// longer exists are removed; an `old` one is put back first when the
+// target is missing, because then it is the only complete copy. Entries of
+// live processes (another climbcover writing the same target) are left.
+void cleanStale(const fs::path& target) {
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = "." + target.filename().string() + ".";
+  std::error_code ec;
+  std::vector<fs::path> tmp, old;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.rfind(prefix, 0) != 0) continue;
+    const std::string rest = n.substr(prefix.size());  // "tmp-<pid>-<n>" or "old-<pid>-<n>"
+    const bool is_tmp = rest.rfind("tmp-", 0) == 0, is_old = rest.rfind("old-", 0) == 0;
+    if (!is_tmp && !is_old) continue;
+    char* end_pid = nullptr;
+    const long pid = std::strtol(rest.c_str() + 4, &end_pid, 10);
+    if (pid <= 0 || *end_pid != '-' || pid == ::getpid()) continue;
+    if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    (is_tmp ? tmp : old).push_back(it->path());
+  }
+  std::sort(old.begin(), old.end());
+  for (const fs::path& p : old) {
+    if (!fs::exists(target, ec)) fs::rename(p, target, ec);
+    if (fs::exists(p, ec)) fs::remove_all(p, ec);
+  }
+  for (const fs::path& p : tmp) fs::remove_all(p, ec);
 }
 
 void syncPath(const fs::path& p, int flags) {
@@ -40,6 +76,7 @@ AtomicDir::AtomicDir(const fs::path& target) : target_(target) {
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw InputError(target_.string(), "cannot create the parent folder: " + ec.message());
+  cleanStale(target_);
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw InputError(target_.string(), "exists and is not a folder");
   tmp_ = siblingTemp(target_, "tmp");
@@ -60,6 +97,18 @@ void AtomicDir::commit() {
   syncPath(tmp_, O_RDONLY | O_DIRECTORY);
   fs::path old;
   if (fs::exists(target_, ec)) {
+    // One atomic exchange: at every instant the target is either the old
+    // folder or the new one, even if the process is killed right here. The
+    // temporary name then holds the old folder, removed below.
+    if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+      syncPath(parent, O_RDONLY | O_DIRECTORY);
+      fs::remove_all(tmp_, ec);
+      return;
+    }
+    // Filesystems without RENAME_EXCHANGE: move the old folder aside first
+    // (a kill between the two renames is repaired by cleanStale).
     old = siblingTemp(target_, "old");
     fs::rename(target_, old, ec);
     if (ec) throw InputError(target_.string(), "cannot replace the existing folder: " + ec.message());
@@ -101,6 +150,7 @@ void writeFile(const fs::path& file, const std::string& data) {
 }
 
 void writeFileAtomic(const fs::path& file, const std::string& data) {
+  cleanStale(file);
   const fs::path tmp = siblingTemp(file, "tmp");
   try {
     writeFile(tmp, data);

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 
 #include "io_test_util.hpp"
@@ -63,6 +66,66 @@ TEST(AtomicDir, CommitReplacesAnExistingFolderWhole) {
   EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});           // the old copy is gone
 }
 
+namespace {
+// The pid of a process that has just exited: what a SIGKILLed run leaves in
+// the names of its temporaries.
+pid_t deadPid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+}  // namespace
+
+TEST(AtomicDir, LeftoversOfKilledRunsAreRemovedByTheNextWrite) {
+  TempDir t;
+  fs::create_directory(t / "out");
+  io::writeFile(t / "out" / "current.txt", "current");
+  const std::string dead = std::to_string(deadPid());
+  const fs::path half = t / (".out.tmp-" + dead + "-0");  // a run killed while writing
+  fs::create_directory(half);
+  io::writeFile(half / "partial.txt", "par");
+  const fs::path live = t / ".out.tmp-1-0";  // pid 1 is alive: someone is writing right now
+  fs::create_directory(live);
+  const fs::path other = t / (".other.tmp-" + dead + "-0");  // another target's: not ours to touch
+  fs::create_directory(other);
+  {
+    io::AtomicDir d(t / "out");
+    EXPECT_FALSE(fs::exists(half));
+    EXPECT_TRUE(fs::exists(live));
+    EXPECT_TRUE(fs::exists(other));
+    EXPECT_EQ(io::readFile(t / "out" / "current.txt"), "current");  // the target itself is untouched
+  }
+  EXPECT_EQ(entries(t.path()), (std::vector<std::string>{".other.tmp-" + dead + "-0", ".out.tmp-1-0", "out"}));
+}
+
+TEST(AtomicDir, OldFolderOfACommitKilledBetweenRenamesIsPutBack) {
+  // Without RENAME_EXCHANGE the old folder is moved aside before the new
+  // one moves in; a kill between the two leaves only `.out.old-<pid>-<n>`.
+  TempDir t;
+  const std::string dead = std::to_string(deadPid());
+  const fs::path aside = t / (".out.old-" + dead + "-3");
+  fs::create_directory(aside);
+  io::writeFile(aside / "previous.txt", "previous");
+  const fs::path half = t / (".out.tmp-" + dead + "-2");
+  fs::create_directory(half);
+  { io::AtomicDir d(t / "out"); }  // not committed: only the repair is seen
+  EXPECT_EQ(io::readFile(t / "out" / "previous.txt"), "previous");
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
+}
+
+TEST(AtomicDir, CommitOverAnExistingFolderLeavesNoSibling) {
+  // The exchange leaves the old folder under the temporary name; it must go.
+  TempDir t;
+  for (int k = 0; k < 3; ++k) {
+    io::AtomicDir d(t / "out");
+    io::writeFile(d.path() / "n.txt", std::to_string(k));
+    d.commit();
+    EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
+    EXPECT_EQ(io::readFile(t / "out" / "n.txt"), std::to_string(k));
+  }
+}
+
 TEST(AtomicDir, CreatesMissingParents) {
   TempDir t;
   io::AtomicDir d(t / "a" / "b" / "out");
@@ -97,6 +160,14 @@ TEST(WriteFileAtomic, ReplacesContentAndLeavesNoTemporary) {
   io::writeFileAtomic(t / "f.txt", "one");
   io::writeFileAtomic(t / "f.txt", "two");
   EXPECT_EQ(io::readFile(t / "f.txt"), "two");
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"f.txt"});
+}
+
+TEST(WriteFileAtomic, RemovesTheTemporaryOfAKilledWrite) {
+  TempDir t;
+  const fs::path stale = t / (".f.txt.tmp-" + std::to_string(deadPid()) + "-0");
+  io::writeFile(stale, "half");
+  io::writeFileAtomic(t / "f.txt", "whole");
   EXPECT_EQ(entries(t.path()), std::vector<std::string>{"f.txt"});
 }
 

@@ -9,7 +9,8 @@ namespace climbcover::io {
 
 class AtomicDir {
  public:
-  // Creates `<parent>/.<name>.tmp-<pid>-<n>` beside `target`. Throws
+  // Creates `<parent>/.<name>.tmp-<pid>-<n>` beside `target`, after removing
+  // such leftovers of killed runs (their process no longer exists). Throws
   // InputError when the parent folder cannot be created or written.
   explicit AtomicDir(const std::filesystem::path& target);
   ~AtomicDir();  // removes the temporary folder unless committed
@@ -18,8 +19,11 @@ class AtomicDir {
 
   // Where to write the files.
   const std::filesystem::path& path() const { return tmp_; }
-  // Replaces `target` by the temporary folder. The old target (if any) is
-  // moved aside first and removed only after the new one is in place.
+  // Replaces `target` by the temporary folder: one atomic exchange
+  // (renameat2 RENAME_EXCHANGE) when a target exists, so a kill at any
+  // moment leaves the old folder or the new one, complete. Where the
+  // filesystem cannot exchange, the old target is moved aside first and
+  // removed only after the new one is in place.
   void commit();
 
  private:
