@@ -18,6 +18,17 @@ if(CLIMBCOVER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in tools/fuzzers (clang only; build-fuzz, see tools/fuzz).
+# Everything is instrumented for coverage and ASan+UBSan; the fuzz
+# executables add libFuzzer's main at link time.
+option(CLIMBCOVER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(CLIMBCOVER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CLIMBCOVER_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

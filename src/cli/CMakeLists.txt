@@ -8,6 +8,7 @@ add_executable(climbcover
   plan_cmd.cpp
   demo_cmd.cpp
   labels_cmd.cpp
+  known_leaks.cpp
 )
 target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_export climbcover_io CLI11::CLI11)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

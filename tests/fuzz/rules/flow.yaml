@@ -1,0 +1,1 @@
+{parts: [{match: '[a-z]+\\d{2,}', label: hatch}], default: drop}
