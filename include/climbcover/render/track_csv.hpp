@@ -1,0 +1,28 @@
+// The simulated trajectory that `climbcover track` writes beside a plan
+// (PLAN_DIR/track.csv), parsed from its text. Header, exactly:
+//   time_s,theta,axial,psi,x,y,z,qx,qy,qz,qw,waypoint
+// theta in radians and axial in metres in the grid's convention, one row per
+// simulation step. Only what the figures draw is kept.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace climbcover::render {
+
+inline constexpr const char* kTrackHeader = "time_s,theta,axial,psi,x,y,z,qx,qy,qz,qw,waypoint";
+
+struct TrackSample {
+  double time_s = 0, theta = 0, axial = 0;
+  Eigen::Vector3d position{0, 0, 0};
+};
+
+struct Track {
+  std::vector<TrackSample> samples;
+};
+
+// Throws InputError naming `source` (and the line) when the header differs,
+// a row has the wrong number of fields or a field is not a finite number.
+Track parseTrackCsv(const std::string& text, const std::string& source);
+
+}  // namespace climbcover::render
