@@ -1,18 +1,19 @@
 // `climbcover demo -o DIR`: the whole pipeline on the bundled example
 // aircraft. prepare -> DIR/assets, plan (Algorithm 1) -> DIR/plan, and the
 // paper's baseline without sorting by areas -> DIR/plan-none, with the
-// comparison of the paper's Table 5.
+// comparison of the paper's Table 5; the figures of `render` -> DIR/render.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
 
+#include "climbcover/cloud/cloud_io.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
-#include "commands.hpp"
+#include "render_cmd.hpp"
 
 namespace climbcover::cli {
 namespace fs = std::filesystem;
@@ -44,13 +45,17 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
-  io::writeAssets(dir / "assets", prepared.assets);
+  // cloud.pcd lands with the grid assets, as `prepare` writes it: render's
+  // 3D views draw the dense cloud from it.
+  io::writeAssets(dir / "assets", prepared.assets,
+                  [&](const fs::path& tmp) { writeLabelledCloud(tmp / "cloud.pcd", prepared.cloud); });
 
   struct Row {
     const char* name;
     PlanStatistics stats;
   };
   std::vector<Row> rows;
+  std::vector<Plan> plans;  // kept for the figures
   for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
     PlannerSettings s;
     s.order = order;
@@ -61,7 +66,15 @@ void runDemo(const DemoOptions& o, const Output& out) {
     po.assets_dir = dir / "assets";
     io::writePlan(target, prepared.assets.grid, p, po);
     rows.push_back({order == PlanOrder::areas ? "with sorting by areas" : "without sorting by areas", p.stats});
+    plans.push_back(p);
   }
+  out.progress("demo: render -> " + (dir / "render").string());
+  render::RenderInput figures;
+  figures.assets = &prepared.assets.grid;
+  figures.cloud = &prepared.cloud;
+  figures.plan = &plans[0];
+  figures.plan_none = &plans[1];
+  writeFigures(dir / "render", render::renderFigures(figures));
   const GridGeometry& g = prepared.assets.grid.geometry;
   std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments\n", g.i_max,
               g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
@@ -74,8 +87,8 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, path.ply, plan.json), %s/plan-none\n",
-              dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
+              dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }
 
 }  // namespace
