@@ -1,5 +1,6 @@
 #include "climbcover/render/plan_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
@@ -46,14 +47,20 @@ std::vector<LegendEntry> planLegend(const GridAssets& a, const Plan& p) {
   std::vector<std::size_t> count(256, 0);
   for (LabelId l : a.label) ++count[l];
   for (const LabelInfo& l : a.labels.all())
-    if (count[l.id]) legend.push_back({bgr(l.color), l.name + (l.traversable ? "" : " (obstacle)")});
+    if (count[l.id]) {  // paled as on the map
+      cv::Scalar c = bgr(l.color);
+      for (int ch = 0; ch < 3; ++ch) c[ch] = double((2 * int(c[ch]) + 2 * 255) / 4);
+      legend.push_back({c, l.name + (l.traversable ? "" : " (obstacle)")});
+    }
   return legend;
 }
 
 void drawPlan(MapFigure& fig, const GridAssets& a, const Plan& p) {
   fig.paintCells(paledCells(a, p));
   cv::Mat& img = fig.canvas();
-  const int thick = std::max(2, int(fig.scale() / 2));
+  // Lattice columns are delta_j cells apart (every column when delta_j = 1),
+  // so the lines stay well under a cell wide.
+  const int thick = std::clamp(int(fig.scale() / 3), 1, 6);
   for (const ConnectingSegment& c : p.connections) {
     cv::Point prev = fig.centre(c.from);
     for (CellIndex q : c.cells) {
