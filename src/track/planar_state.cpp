@@ -8,8 +8,8 @@
 
 namespace climbcover::track {
 
-PlanarFrame::PlanarFrame(const CylFrame& frame, double theta_min, double lever)
-    : frame_(frame), theta_min_(theta_min), lever_(lever) {
+PlanarFrame::PlanarFrame(const CylFrame& frame, double theta_min, double lever, ArcFormula formula)
+    : frame_(frame), theta_min_(theta_min), lever_(lever), formula_(formula) {
   if (!(lever > 0) || !std::isfinite(lever)) throw std::invalid_argument("planar state lever must be positive");
   if (!std::isfinite(theta_min)) throw std::invalid_argument("planar state theta_min must be finite");
 }
@@ -36,7 +36,9 @@ PlanarState PlanarFrame::state(const Eigen::Vector3d& position, const Eigen::Qua
   PlanarState s;
   s.theta = theta_1;
   s.z = p1.axial;
-  s.psi = std::atan2(p2.axial - p1.axial, p2.rho * theta_2 - p1.rho * theta_1);
+  const double arc =
+      formula_ == ArcFormula::paper ? p2.rho * theta_2 - p1.rho * theta_1 : p1.rho * (theta_2 - theta_1);
+  s.psi = std::atan2(p2.axial - p1.axial, arc);
   s.rho = p1.rho;
   return s;
 }

@@ -23,7 +23,7 @@ Eigen::Vector2d toward(const PlanarState& r, const WaypointTarget& w) {
 class Tracker {
  public:
   Tracker(const GridAssets& assets, const Plan& plan, const TrackSettings& s)
-      : assets_(assets), plan_(plan), s_(s), surface_(assets, s.lever), controller_(s.controller) {
+      : assets_(assets), plan_(plan), s_(s), surface_(assets, s.lever, s.controller.formula), controller_(s.controller) {
     const GridGeometry& g = assets.geometry;
     if (!(s.dt > 0) || !std::isfinite(s.dt)) throw InputError("--dt", "must be a positive time step in seconds");
     if (s.every < 1) throw InputError("--every", "must be at least 1");

@@ -6,8 +6,8 @@
 
 namespace climbcover::track {
 
-UnfoldedSurface::UnfoldedSurface(const GridAssets& assets, double lever)
-    : assets_(&assets), planar_(assets.frame, assets.geometry.theta_min, lever) {}
+UnfoldedSurface::UnfoldedSurface(const GridAssets& assets, double lever, ArcFormula formula)
+    : assets_(&assets), planar_(assets.frame, assets.geometry.theta_min, lever, formula) {}
 
 UnfoldedSurface::Corners UnfoldedSurface::corners(double theta, double z) const {
   const GridGeometry& g = assets_->geometry;
@@ -62,21 +62,43 @@ Eigen::Vector3d UnfoldedSurface::point(double theta, double z) const {
 }
 
 Eigen::Vector3d UnfoldedSurface::heading(double theta, double z, double psi) const {
+  const GridGeometry& g = assets_->geometry;
   const CylFrame& f = planar_.frame();
+  const Eigen::Vector3d radial = f.radial(theta);
   const Eigen::Vector3d e_theta = -std::sin(theta) * f.ex() + std::cos(theta) * f.ey();
-  const Eigen::Vector3d t = std::cos(psi) * e_theta + std::sin(psi) * f.ez();
-  const Eigen::Vector3d n = normal(theta, z);
-  const Eigen::Vector3d tangent = t - t.dot(n) * n;
-  return tangent.norm() > 1e-9 ? tangent.normalized() : t;
+  // R's slopes by central differences over half a cell (the bilinear
+  // surface is smooth inside a cell; half a cell spans at most one kink).
+  const double ht = 0.25 * g.dtheta, hz = 0.25 * g.dz;
+  const double r = rho(theta, z);
+  double r_theta = (rho(theta + ht, z) - rho(theta - ht, z)) / (2 * ht);
+  double r_z = (rho(theta, z + hz) - rho(theta, z - hz)) / (2 * hz);
+  if (!std::isfinite(r_theta)) r_theta = 0;
+  if (!std::isfinite(r_z)) r_z = 0;
+  const Eigen::Vector3d s_arc = e_theta + (r > 0 ? r_theta / r : 0.0) * radial;  // dS / (R dtheta)
+  const Eigen::Vector3d s_z = f.ez() + r_z * radial;                            // dS / dz
+  const Eigen::Vector3d t = std::cos(psi) * s_arc + std::sin(psi) * s_z;
+  return t.norm() > 1e-12 ? t.normalized() : e_theta;
 }
 
 Pose UnfoldedSurface::pose(double theta, double z, double psi) const {
   Pose p;
   p.position = point(theta, z);
+  const Eigen::Vector3d x = heading(theta, z, psi);
   const Eigen::Vector3d n = normal(theta, z);
-  const CylFrame& f = planar_.frame();
-  const Eigen::Vector3d e_theta = -std::sin(theta) * f.ex() + std::cos(theta) * f.ey();
-  p.orientation = robotOrientation(n, heading(theta, z, psi), e_theta);
+  Eigen::Vector3d up = n - n.dot(x) * x;
+  // A normal along the heading (a broken N) gives no up: take R's own normal.
+  if (up.norm() < 1e-6) {
+    const Eigen::Vector3d side = heading(theta, z, psi + M_PI / 2);
+    up = side.cross(x);
+    if (up.dot(planar_.frame().radial(theta)) < 0) up = -up;
+  }
+  const Eigen::Vector3d zz = up.normalized();
+  Eigen::Matrix3d m;
+  m.col(0) = x;
+  m.col(1) = zz.cross(x);
+  m.col(2) = zz;
+  p.orientation = Eigen::Quaterniond(m).normalized();
+  if (p.orientation.w() < 0) p.orientation.coeffs() = -p.orientation.coeffs();
   return p;
 }
 

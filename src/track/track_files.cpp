@@ -29,7 +29,7 @@ void appendFixed(std::string& out, double value, int decimals) {
 
 double share(std::size_t part, std::size_t whole) { return whole ? double(part) / double(whole) : 1.0; }
 
-const char* name(SetPoint s) { return s == SetPoint::paper ? "paper" : "arc"; }
+const char* name(ArcFormula f) { return f == ArcFormula::paper ? "paper" : "arc"; }
 
 }  // namespace
 
@@ -78,7 +78,7 @@ std::string trackJson(const TrackResult& r, const TrackSettings& s) {
   j["settings"] = {{"speed", c.speed},
                    {"gain", c.gain},
                    {"heading_threshold", c.heading_threshold},
-                   {"set_point", name(c.set_point)},
+                   {"formula", name(c.formula)},
                    {"dt", s.dt},
                    {"reach", s.reach > 0 ? s.reach : c.speed * s.dt},
                    {"lever", s.lever},

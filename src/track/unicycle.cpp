@@ -20,7 +20,7 @@ WaypointController::WaypointController(const ControllerSettings& settings) : s_(
 }
 
 double WaypointController::setPoint(const PlanarState& r, const WaypointTarget& w) const {
-  if (s_.set_point == SetPoint::paper) return std::atan2(w.z - r.z, w.rho * w.theta - r.rho * r.theta);
+  if (s_.formula == ArcFormula::paper) return std::atan2(w.z - r.z, w.rho * w.theta - r.rho * r.theta);
   return std::atan2(w.z - r.z, 0.5 * (w.rho + r.rho) * (w.theta - r.theta));
 }
 

@@ -10,3 +10,8 @@ climbcover_test(test_track
     poses_csv_test.cpp
   LIBS climbcover_track climbcover_export nlohmann_json::nlohmann_json)
 target_include_directories(test_track PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan ${PROJECT_SOURCE_DIR}/tests/export)
+
+# The command line, run as a user would (builds the executable first).
+climbcover_test(test_track_cli SOURCES track_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_track_cli PRIVATE CLIMBCOVER_EXE="$<TARGET_FILE:climbcover>")
+add_dependencies(test_track_cli climbcover)

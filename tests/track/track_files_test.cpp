@@ -49,7 +49,7 @@ TEST(TrackFiles, JsonCarriesTheFigures) {
   EXPECT_EQ(j["coverage"]["free_cells"], r.free_cells);
   EXPECT_DOUBLE_EQ(j["coverage"]["swept_share"].get<double>(), double(r.swept_free_cells) / double(r.free_cells));
   EXPECT_EQ(j["seam_crossings"], 0);
-  EXPECT_EQ(j["settings"]["set_point"], "arc");
+  EXPECT_EQ(j["settings"]["formula"], "arc");
   ASSERT_EQ(j["largest_deviations"].size(), r.worst.size());
   EXPECT_EQ(j["largest_deviations"][0]["waypoint"], r.worst[0].waypoint);
 }

@@ -38,9 +38,9 @@ TEST(WaypointController, TurnsInPlaceThenDrives) {
 
 TEST(WaypointController, PaperSetPointCarriesTheRadiusDifferenceTimesTheta) {
   ControllerSettings s;
-  s.set_point = SetPoint::paper;
+  s.formula = ArcFormula::paper;
   const WaypointController paper(s);
-  s.set_point = SetPoint::arc;
+  s.formula = ArcFormula::arc;
   const WaypointController arc(s);
   // Same radius: the same angle either way.
   const PlanarState r{3.0, 1.0, 0.0, 2.0};

@@ -25,7 +25,12 @@
 // On a cylinder, rho_2 - rho_1 = lever^2 / (2 rho) for travel along theta, so a
 // short lever (1 cm by default) makes that error negligible there; on a
 // tapered part (nose, tail cone) the error stays first order (slope * theta_1)
-// whatever the lever: docs/tracking.md gives the figures.
+// whatever the lever. The tracking simulation shows it: on the demo the
+// robot locks into a limit cycle at a wing-root fillet (docs/tracking.md).
+// ArcFormula::arc therefore offers the same construction with one radius,
+//   psi = atan2(z_2 - z_1, rho_1 (theta_2 - theta_1)),
+// the angle of the robot's x axis in the cylinder's (e_theta, e_z) plane,
+// which the radial part of the x axis cannot disturb.
 //
 // Waypoints (paper: (theta_w, z_w, rho_w) = (i dtheta, j dz, R(i, j))) use the
 // grid's cell centres, grid.json's convention:
@@ -48,6 +53,11 @@ struct PlanarState {
   double rho = 0;    // rho_1, metres: not part of eq. (7) but the controller's set-point needs it
 };
 
+// How the unfolded arc between two points is measured, in eq. (7) and in the
+// controller's set-point: as printed (rho_2 theta_2 - rho_1 theta_1), or as
+// the arc at one radius.
+enum class ArcFormula { paper, arc };
+
 struct WaypointTarget {
   double theta = 0, z = 0, rho = 0;  // (theta_w, z_w, rho_w)
 };
@@ -58,11 +68,13 @@ class PlanarFrame {
 
   PlanarFrame() = default;
   // Throws std::invalid_argument for a lever that is not positive and finite.
-  explicit PlanarFrame(const CylFrame& frame, double theta_min = -M_PI, double lever = kDefaultLever);
+  explicit PlanarFrame(const CylFrame& frame, double theta_min = -M_PI, double lever = kDefaultLever,
+                       ArcFormula formula = ArcFormula::paper);
 
   const CylFrame& frame() const { return frame_; }
   double thetaMin() const { return theta_min_; }
   double lever() const { return lever_; }
+  ArcFormula formula() const { return formula_; }
 
   // Eq. (7).
   PlanarState state(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) const;
@@ -78,6 +90,7 @@ class PlanarFrame {
   CylFrame frame_;
   double theta_min_ = -M_PI;
   double lever_ = kDefaultLever;
+  ArcFormula formula_ = ArcFormula::paper;
 };
 
 // (theta_w, z_w, rho_w) of cell `c`. Throws InputError when the cell is

@@ -19,7 +19,8 @@ namespace climbcover::track {
 class UnfoldedSurface {
  public:
   // Keeps a reference to `assets`, which must outlive the surface.
-  explicit UnfoldedSurface(const GridAssets& assets, double lever = PlanarFrame::kDefaultLever);
+  explicit UnfoldedSurface(const GridAssets& assets, double lever = PlanarFrame::kDefaultLever,
+                           ArcFormula formula = ArcFormula::paper);
 
   const GridAssets& assets() const { return *assets_; }
   const PlanarFrame& planar() const { return planar_; }
@@ -29,11 +30,15 @@ class UnfoldedSurface {
   // Unit outward normal at (theta, z) (the radial direction where N is missing).
   Eigen::Vector3d normal(double theta, double z) const;
   Eigen::Vector3d point(double theta, double z) const;
-  // The unit 3D tangent whose unfolded direction is psi: cos(psi) along +theta
-  // and sin(psi) along +z, projected onto the tangent plane at (theta, z).
+  // The unit 3D direction in which the point moves when (arc, z) moves along
+  // (cos psi, sin psi): cos(psi) dS/(R dtheta) + sin(psi) dS/dz, tangent to
+  // the surface of R (so it carries R's slope, the radial part eq. (7) sees).
   Eigen::Vector3d heading(double theta, double z, double psi) const;
-  // The 3D pose of a planar state: on the surface, z axis along the normal,
-  // x axis along heading(). The inverse of eq. (7) (PlanarFrame::state).
+  // The 3D pose of a planar state: on the surface, x axis along heading()
+  // (the way the robot actually moves), z axis the normal N made
+  // orthogonal to it. The inverse of eq. (7) (PlanarFrame::state): exact
+  // with ArcFormula::arc to first order in the lever, and with the paper's
+  // formula wherever R is constant along the heading.
   Pose pose(double theta, double z, double psi) const;
   Pose pose(const PlanarState& s) const { return pose(s.theta, s.z, s.psi); }
 

@@ -13,16 +13,15 @@
 
 namespace climbcover::track {
 
-enum class SetPoint {
-  paper,  // atan2(z_w - z, rho_w theta_w - rho theta), as printed
-  arc,    // atan2(z_w - z, rho_m (theta_w - theta)), rho_m = (rho_w + rho) / 2: a true arc length
-};
+// ArcFormula (planar_state.hpp) for the set-point:
+//   paper  atan2(z_w - z, rho_w theta_w - rho theta), as printed
+//   arc    atan2(z_w - z, rho_m (theta_w - theta)), rho_m = (rho_w + rho) / 2: a true arc length
 
 struct ControllerSettings {
   double speed = 0.1;              // m/s, forward speed when aligned (--speed)
   double gain = 2.0;               // 1/s, K (--gain)
   double heading_threshold = 0.1;  // rad, drive only below this heading error (--heading-threshold)
-  SetPoint set_point = SetPoint::arc;
+  ArcFormula formula = ArcFormula::arc;  // --formula; the simulation uses it for eq. (7) too
 };
 
 struct UnicycleCommand {
