@@ -21,6 +21,7 @@ void addInfo(CLI::App& app, Output& out);
 void addPlan(CLI::App& app, Output& out);
 void addDemo(CLI::App& app, Output& out);
 void addLabels(CLI::App& app, Output& out);  // labels export / import
+void addTrack(CLI::App& app, Output& out);   // track_cmd.cpp: the path-following simulation
 void addRender(CLI::App& app, Output& out);  // render_cmd.cpp: the paper's figures as PNGs
 // Commands added by later stages register here too (one line each in main.cpp).
 

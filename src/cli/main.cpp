@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   cli::addPlan(app, out);
   cli::addDemo(app, out);
   cli::addLabels(app, out);
+  cli::addTrack(app, out);
   cli::addRender(app, out);
 
   try {

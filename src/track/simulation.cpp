@@ -25,13 +25,7 @@ class Tracker {
   Tracker(const GridAssets& assets, const Plan& plan, const TrackSettings& s)
       : assets_(assets), plan_(plan), s_(s), surface_(assets, s.lever, s.controller.formula), controller_(s.controller) {
     const GridGeometry& g = assets.geometry;
-    if (!(s.dt > 0) || !std::isfinite(s.dt)) throw InputError("--dt", "must be a positive time step in seconds");
-    if (s.every < 1) throw InputError("--every", "must be at least 1");
-    // The discrete heading loop e <- (1 - K dt) e diverges for K dt >= 2.
-    if (!(s.controller.gain * s.dt < 2))
-      throw InputError("--gain", "times --dt must stay below 2, or the heading error grows every step (gain " +
-                                     std::to_string(s.controller.gain) + " 1/s, dt " + std::to_string(s.dt) + " s)");
-    if (!(s.reach >= 0) || !std::isfinite(s.reach)) throw InputError("--reach", "must be a distance >= 0 in metres");
+    checkSettings(s);
     if (plan.waypoints.empty()) throw InputError("plan", "has no waypoints to track");
     reach_ = s.reach > 0 ? s.reach : s.controller.speed * s.dt;
     for (const Waypoint& w : plan.waypoints) targets_.push_back(waypointTarget(assets, w.cell));
@@ -170,6 +164,19 @@ class Tracker {
 };
 
 }  // namespace
+
+void checkSettings(const TrackSettings& s) {
+  const WaypointController controller(s.controller);  // --speed, --gain, --heading-threshold
+  if (!(s.dt > 0) || !std::isfinite(s.dt)) throw InputError("--dt", "must be a positive time step in seconds");
+  if (s.every < 1) throw InputError("--every", "must be at least 1");
+  // The discrete heading loop e <- (1 - K dt) e diverges for K dt >= 2.
+  if (!(s.controller.gain * s.dt < 2))
+    throw InputError("--gain", "times --dt must stay below 2, or the heading error grows every step (gain " +
+                                   std::to_string(s.controller.gain) + " 1/s, dt " + std::to_string(s.dt) + " s)");
+  if (!(s.reach >= 0) || !std::isfinite(s.reach)) throw InputError("--reach", "must be a distance >= 0 in metres");
+  if (!(s.sensor_width >= 0) || !std::isfinite(s.sensor_width))
+    throw InputError("--sensor-width", "must be a positive width in metres");
+}
 
 TrackResult simulate(const GridAssets& assets, const Plan& plan, const TrackSettings& settings) {
   return Tracker(assets, plan, settings).run();

@@ -72,6 +72,10 @@ struct TrackResult {
   std::vector<std::uint8_t> swept;  // per cell, on inspection legs
 };
 
+// Throws InputError naming the option (--speed, --gain, --heading-threshold,
+// --dt, --every, --reach, --sensor-width) for settings that cannot run.
+void checkSettings(const TrackSettings& settings);
+
 // Throws InputError naming the option for bad settings (see WaypointController,
 // SensorSweep; --dt, --every, --reach) and for a plan without waypoints.
 // A controller that does not finish within max_steps returns completed = false.
