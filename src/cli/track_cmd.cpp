@@ -88,6 +88,8 @@ void runTrack(TrackOptions o, const Output& out) {
 void addTrack(CLI::App& app, Output& out) {
   auto o = std::make_shared<TrackOptions>();
   track::TrackSettings& s = o->settings;
+  // A row per 5 cm at the default speed: the demo's 11 h run in 12 MB, not 120.
+  s.every = 10;
   CLI::App* sub = app.add_subcommand(
       "track", "Simulate a unicycle robot following a plan on the unfolded surface (paper section 4.2)");
   sub->add_option("plan", o->plan_dir, "Plan folder (what plan wrote); track.csv and track.json go into it")

@@ -50,7 +50,9 @@ class Tracker {
     std::size_t k = n > 1 ? 1 : n;
     bool outside = false;
     double deviation_sum = 0;
-    for (sweep_[1].place(truth);; ++result_.steps) {
+    sweep_[1].place(truth);
+    if (n > 1 && onInspectionLeg(1)) sweep_[0].place(truth);
+    for (;; ++result_.steps) {
       const Pose pose = surface_.pose(truth);
       const PlanarState seen = surface_.planar().state(pose);
       while (k < n && reached(seen, k)) ++k;
@@ -89,6 +91,8 @@ class Tracker {
     result_.swept_free_cells = sweep_[0].countSwept(free);
     result_.swept_free_cells_always_on = sweep_[1].countSwept(free);
     result_.swept = sweep_[0].swept();
+    for (std::size_t c = 0; c < free.size() && result_.unswept.size() < kMaxUnswept; ++c)
+      if (free[c] && !result_.swept[c]) result_.unswept.push_back(assets_.geometry.cell(c));
     collectWorst();
     return std::move(result_);
   }
@@ -117,10 +121,12 @@ class Tracker {
     return leg.dot(-to) >= 0;
   }
 
+  // The sensor scans on every leg that starts or ends at an `inspect`
+  // waypoint: the plan counts a cell covered by any inspect waypoint, and a
+  // segment of a single cell (beside the seam, between obstacles) has no
+  // leg inside it.
   bool onInspectionLeg(std::size_t k) const {
-    const Waypoint& a = plan_.waypoints[k - 1];
-    const Waypoint& b = plan_.waypoints[k];
-    return a.kind == WaypointKind::inspect && b.kind == WaypointKind::inspect && a.segment == b.segment;
+    return plan_.waypoints[k - 1].kind == WaypointKind::inspect || plan_.waypoints[k].kind == WaypointKind::inspect;
   }
 
   // Distance to the legs around target k, each the unfolded straight line

@@ -97,6 +97,9 @@ std::string trackJson(const TrackResult& r, const TrackSettings& s) {
                      {"y", w.position.y()},
                      {"z", w.position.z()}});
   j["largest_deviations"] = std::move(worst);
+  nlohmann::ordered_json unswept = nlohmann::ordered_json::array();
+  for (const CellIndex& c : r.unswept) unswept.push_back({c.i, c.j});
+  j["unswept_free_cells"] = std::move(unswept);  // [i, j], at most kMaxUnswept
   return j.dump(2) + "\n";
 }
 

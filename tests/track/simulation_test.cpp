@@ -153,3 +153,17 @@ TEST(Simulation, RefusesBadSettingsNamingTheOption) {
   EXPECT_NE(test::errorOf([&] { simulate(a, p, s); }).find("--sensor-width"), std::string::npos);
   EXPECT_NE(test::errorOf([&] { simulate(a, handPlan(a, {}, 0.8), {}); }).find("no waypoints"), std::string::npos);
 }
+
+TEST(Simulation, SingleCellSegmentsAreSweptToo) {
+  // Beside the seam the planner leaves one-cell segments, one per column,
+  // joined along z (the demo's rows 0 at j = 86..90). No leg lies inside a
+  // segment, yet each cell is an inspect waypoint the sensor must scan.
+  const GridAssets a = cylinder(48, 40, 2.5);
+  Plan p = handPlan(a, {{0, 5}, {0, 6}, {0, 7}, {0, 8}}, 0.3);  // half width 0.15 m < dz: only column j
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) p.waypoints[k].segment = int(k);
+  const track::TrackResult r = simulate(a, p, {});
+  ASSERT_TRUE(r.completed);
+  for (int j = 5; j <= 8; ++j) EXPECT_TRUE(r.swept[a.geometry.index(0, j)]) << j;
+  EXPECT_FALSE(r.swept[a.geometry.index(0, 9)]);
+  EXPECT_FALSE(r.swept[a.geometry.index(0, 4)]);
+}

@@ -16,8 +16,8 @@
 //              mapped onto the surface (so a robot on that line deviates 0),
 //              over the legs around the current target (n-2 .. n+1);
 //   sweep      the cells under the sensor line (sensor_sweep.hpp) while the
-//              robot is on an inspection leg (both ends `inspect` in one
-//              segment), and, separately, with the sensor always on;
+//              robot is on an inspection leg (one end or both `inspect`),
+//              and, separately, with the sensor always on;
 //   seam       a crossing when theta leaves [theta_min, theta_min + 2 pi).
 #pragma once
 #include <cstddef>
@@ -35,7 +35,7 @@ struct TrackSettings {
   double dt = 0.05;                          // s (--dt)
   double sensor_width = 0;                   // m, 0: the plan's (--sensor-width)
   double lever = PlanarFrame::kDefaultLever;  // m, eq. (7)'s P2 distance
-  double reach = 0;                          // m, 0: one step (speed * dt) (--reach)
+  double reach = 0;                          // m, 0: one step, speed * dt (--reach)
   std::size_t max_steps = 0;                 // 0: four times the expected steps (--max-steps)
   std::size_t every = 1;                     // keep every N-th step in samples (--every)
   std::size_t worst_places = 5;
@@ -56,6 +56,8 @@ struct WorstPlace {
   Eigen::Vector3d position{0, 0, 0};
 };
 
+inline constexpr std::size_t kMaxUnswept = 100;
+
 struct TrackResult {
   bool completed = false;
   std::size_t steps = 0, max_steps = 0;
@@ -70,6 +72,7 @@ struct TrackResult {
   std::vector<WorstPlace> worst;  // largest deviation per target, descending
   std::vector<TrackSample> samples;
   std::vector<std::uint8_t> swept;  // per cell, on inspection legs
+  std::vector<CellIndex> unswept;   // free cells not swept, the first kMaxUnswept in grid order
 };
 
 // Throws InputError naming the option (--speed, --gain, --heading-threshold,
