@@ -83,7 +83,10 @@ Rules Rules::parse(const std::string& text, const std::string& source) {
   }
   if (!root.IsMap()) throw InputError(source, "expected a map with 'parts' (and optionally 'labels', 'default')");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    // A key can be any YAML node ("? [a, b]: c"); only plain names are ours.
+    if (!kv.first.IsScalar())
+      throw InputError(where(source, kv.first), "keys must be plain names (expected parts, labels, default)");
+    const std::string key = kv.first.Scalar();
     if (key != "parts" && key != "labels" && key != "default")
       throw InputError(where(source, kv.first), "unknown key '" + key + "' (expected parts, labels, default)");
   }

@@ -78,6 +78,7 @@ TEST(Rules, BadRulesAreClearErrorsNamingTheFile) {
       "parts:\n  - {match: 'a', label: wing}\ndefault: spaceship\n",
       "prts: []\n",
       "- just a list\n",
+      "? [parts, labels]\n: []\n",  // a key that is not a name (found by fuzz_rules)
       "",
   };
   for (const auto& c : cases) {
