@@ -6,6 +6,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -31,6 +32,7 @@ struct Collector {
   std::vector<MeshPart> parts;
   std::vector<Soup> soups;
   std::size_t triangles = 0;
+  double max_abs = 0;
 
   std::size_t partFor(const std::string& name, const std::string& material) {
     auto [it, fresh] = index.try_emplace(PartKey{name, material}, parts.size());
@@ -63,6 +65,7 @@ struct Collector {
         const aiVector3D p = m * mesh->mVertices[v];
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
           throw InputError(file, "part '" + name + "' has a vertex with a non-finite coordinate");
+        max_abs = std::max({max_abs, std::abs(double(p.x)), std::abs(double(p.y)), std::abs(double(p.z))});
         soup.points.push_back({double(p.x), double(p.y), double(p.z)});
       }
       for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -142,12 +145,13 @@ LabelledMesh importMesh(const std::filesystem::path& file, const Rules& rules, c
     throw InputError(name, std::to_string(declared) + " triangles, more than --max-triangles " +
                                std::to_string(settings.max_triangles));
 
-  Collector c{scene, name, {}, {}, {}, 0};
+  Collector c{scene, name, {}, {}, {}, 0, 0};
   c.visit(scene->mRootNode, aiMatrix4x4());
   if (c.triangles == 0) throw InputError(name, "holds no triangle");
 
   ImportStats st;
   st.triangles_read = c.triangles;
+  st.max_abs_coordinate = c.max_abs;
   LabelledMesh mesh;
   for (std::size_t p = 0; p < c.parts.size(); ++p) {
     MeshPart& part = c.parts[p];

@@ -64,10 +64,10 @@ double defaultMaxEdge(const PrepareSettings& s, double rho_max) {
   return 0.5 * std::min(s.unfold.dz, rho_max > 0 ? rho_max * dtheta : s.unfold.dz);
 }
 
-void checkScale(const LabelledMesh& mesh, const fs::path& input) {
+void checkScale(double m, const fs::path& input) {
   // Points become floats: beyond ~1e6 m their spacing exceeds a millimetre.
-  double m = 0;
-  for (const auto& v : mesh.vertices) m = std::max(m, v.cwiseAbs().maxCoeff());
+  // Checked on the coordinates as read, before repair: far out, float
+  // rounding can collapse every triangle, and "degenerate" would hide why.
   if (m > 1e6)
     throw InputError(input.string(), "coordinates reach " + std::to_string(m) +
                                          ": too large for a model in metres (scale or recentre it)");
@@ -120,8 +120,14 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
     ImportStats st;
     d.mesh = importMesh(input, rules, is, &st);
     d.triangles_read = st.triangles_read;
-    if (d.mesh.faces.empty()) throw InputError(input.string(), "no part is kept by the rules (every part was dropped)");
-    checkScale(d.mesh, input);
+    checkScale(st.max_abs_coordinate, input);
+    if (d.mesh.faces.empty()) {
+      // Kept parts whose every triangle repair removed are not the rules' fault.
+      const bool kept = std::any_of(d.mesh.parts.begin(), d.mesh.parts.end(), [](const MeshPart& p) { return !p.dropped; });
+      throw InputError(input.string(), kept ? "every triangle of the kept parts is degenerate or duplicated (" +
+                                                  std::to_string(st.degenerate_removed) + " removed by repair)"
+                                            : "no part is kept by the rules (every part was dropped)");
+    }
     say(progress, "import: " + std::to_string(st.triangles_kept) + " triangles kept of " +
                       std::to_string(st.triangles_read) + " in " + std::to_string(d.mesh.parts.size()) + " parts");
   }

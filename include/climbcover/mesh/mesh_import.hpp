@@ -20,6 +20,7 @@ struct ImportStats {
   std::size_t triangles_kept = 0;       // after dropping and repair
   std::size_t duplicate_points_merged = 0;
   std::size_t degenerate_removed = 0;   // degenerate and duplicated triangles
+  double max_abs_coordinate = 0;        // largest |x|, |y| or |z| read, before repair
 };
 
 // Throws InputError naming `file` when it cannot be read, holds no triangle,
