@@ -84,7 +84,17 @@ void runPlan(const PlanOptions& o, const Output& out) {
   const io::AssetsFile a = io::readAssets(o.assets, limits);
   out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
                " cells");
-  const Plan p = plan(a.grid, s);
+  // The planner names problems of the grid itself "assets"; the user needs
+  // the folder they gave (e.g. "no free cell").
+  const Plan p = [&] {
+    try {
+      return plan(a.grid, s);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind("assets: ", 0) == 0) throw InputError(o.assets, what.substr(8));
+      throw;
+    }
+  }();
   reportUnreachable(a.grid.geometry, p);
   out.progress("write: " + o.output);
   const auto t0 = std::chrono::steady_clock::now();
