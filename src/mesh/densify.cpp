@@ -100,6 +100,15 @@ LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max
       // The face's own normal: exact for a mesh, where PCA over neighbours
       // would blur it across creases (winding is fixed to outward later).
       const Eigen::Vector3f normal = fn.norm() > 0 ? Eigen::Vector3f(fn.normalized().cast<float>()) : Eigen::Vector3f::Zero();
+      // A point strictly inside the triangle lies on no other face of a
+      // part (faces meet only at edges), so only edge points are looked up:
+      // most of a large panel's points skip the hash map, which cost more
+      // than everything else in densify (a cache miss and a node per point).
+      auto emitInterior = [&](const Eigen::Vector3f& q) {
+        cloud.points.push_back(q);
+        cloud.labels.push_back(label);
+        cloud.normals.push_back(normal);
+      };
       auto emit = [&](const Eigen::Vector3f& q) {
         const auto [it, fresh] = seen.try_emplace(q, cloud.points.size());
         if (fresh) {
@@ -117,7 +126,12 @@ LabelledCloud densify(const LabelledMesh& mesh, double max_edge, std::size_t max
         const int t_max = int((std::int64_t(n1 - s) * n2) / n1);
         for (int u = 0; u <= t_max; ++u) {
           const Eigen::Vector3f q = (c + ca * (double(s) / n1) + cb * (double(u) / n2)).cast<float>();
-          emit(q);
+          // Interior: s, u > 0 and s/n1 + u/n2 < 1 (in integers, as t_max).
+          const bool interior = s > 0 && u > 0 && std::int64_t(u) * n1 < std::int64_t(n1 - s) * n2;
+          if (interior)
+            emitInterior(q);
+          else
+            emit(q);
         }
         // The far edge itself (s/n1 + t/n2 == 1) when the lattice misses it.
         if ((std::int64_t(n1 - s) * n2) % n1 != 0) {
