@@ -17,8 +17,14 @@ constexpr int kDj[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 const double kLen[8] = {M_SQRT2, 1.0, M_SQRT2, 1.0, 1.0, M_SQRT2, 1.0, M_SQRT2};
 constexpr std::uint8_t kNoParent = 255;
 // f-width of one bucket of the open list, in cost units (a step costs 1 to
-// 2 sqrt 2): small enough that a bucket holds a few hundred nodes.
-constexpr double kBucketWidth = 0.02;
+// 2 sqrt 2). Buckets start at the source's f and A* only pops f up to the
+// path's cost, so the buckets span the detour, not the path: narrow ones
+// are cheap. On the 10 M-cell benchmark grids (docs/performance.md) the
+// heap inside the bucket was 40% of the search at 0.02, whose buckets held
+// thousands of nodes of a wide front; 0.002 took a quarter off the plan
+// (0.005 and 0.001 about the same, 0.0002 slower again: more empty buckets).
+// The pop order, hence the path, does not depend on the width.
+constexpr double kBucketWidth = 0.002;
 
 }  // namespace
 
