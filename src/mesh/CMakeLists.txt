@@ -4,6 +4,7 @@ add_library(climbcover_mesh STATIC
   rules.cpp
   mesh_import.cpp
   ply_check.cpp
+  off_check.cpp
   soup_repair.cpp
   densify.cpp
 )

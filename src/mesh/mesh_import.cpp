@@ -7,6 +7,7 @@
 
 #include <assimp/Importer.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/atomic_dir.hpp"
+#include "off_check.hpp"
 #include "ply_check.hpp"
 #include "soup_repair.hpp"
 
@@ -105,11 +107,16 @@ LabelledMesh importMesh(const std::filesystem::path& file, const Rules& rules, c
   if (std::filesystem::file_size(file, ec) == 0) throw InputError(name, "is empty (0 bytes)");
 
   {
-    // assimp's PLY reader hangs or aborts on truncated files (ply_check.hpp).
-    char head[4] = {};
+    // assimp's PLY reader hangs or aborts on truncated files, its OFF reader
+    // reads out of bounds on short face lines (ply_check.hpp, off_check.hpp).
+    char head[256] = {};
     std::ifstream in(file, std::ios::binary);
-    in.read(head, 4);
-    if (detail::looksLikePly(std::string(head, std::size_t(in.gcount())))) detail::checkPly(io::readFile(file), name);
+    in.read(head, sizeof head);
+    const std::string start(head, std::size_t(in.gcount()));
+    std::string ext = file.extension().string();
+    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    if (detail::looksLikePly(start)) detail::checkPly(io::readFile(file), name);
+    else if (detail::looksLikeOff(start, ext)) detail::checkOff(io::readFile(file), name);
   }
 
   Assimp::Importer importer;
