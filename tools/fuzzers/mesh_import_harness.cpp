@@ -46,7 +46,11 @@ int meshImport(const std::uint8_t* data, std::size_t size) {
   } catch (const InputError&) {
     return 0;
   }
-  if (m.faces.empty() || m.faces.size() != m.face_part.size() || st.triangles_kept != m.faces.size())
+  // Repair may remove every triangle (prepare refuses that, inspect shows
+  // it), but an accepted file held at least one.
+  if (st.triangles_read == 0 || st.triangles_kept > st.triangles_read)
+    throw InvariantBroken("accepted mesh: implausible triangle counts");
+  if (m.faces.size() != m.face_part.size() || st.triangles_kept != m.faces.size())
     throw InvariantBroken("accepted mesh: faces and their parts disagree");
   for (const auto& v : m.vertices)
     if (!v.allFinite()) throw InvariantBroken("accepted mesh has a non-finite vertex");
