@@ -1,5 +1,6 @@
 #include "render_cmd.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -41,6 +42,19 @@ fs::path folder(const std::string& text) {
   fs::path p = fs::path(text).lexically_normal();
   if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
   return p;
+}
+
+// DIR is replaced as a whole: refuse one that holds the input or its assets
+// (`render demo/plan -o demo` would delete the plan it draws).
+void checkOutput(const fs::path& output, const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(output, ec);
+  for (const fs::path& in : inputs) {
+    const fs::path c = fs::weakly_canonical(in, ec);
+    const auto mismatch = std::mismatch(out.begin(), out.end(), c.begin(), c.end());
+    if (mismatch.first == out.end())
+      throw InputError("-o " + output.string(), "would replace " + in.string() + ", which render reads; choose another folder");
+  }
 }
 
 void run(const RenderOptions& o, const Output& out) {
@@ -91,6 +105,7 @@ void run(const RenderOptions& o, const Output& out) {
     areas_plan = plan(*assets, s);
   }
 
+  checkOutput(o.output, {input, assets_dir});
   std::optional<LabelledCloud> cloud;
   const fs::path cloud_file = assets_dir / "cloud.pcd";
   if (fs::exists(cloud_file, ec)) cloud = readLabelledCloud(cloud_file, assets->labels);

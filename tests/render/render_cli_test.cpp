@@ -109,6 +109,16 @@ TEST_F(RenderCli, TrackCsvInThePlanFolderAddsTrackPng) {
   EXPECT_FALSE(slurp(out / "track.png") == slurp(out / "plan.png"));
 }
 
+TEST_F(RenderCli, RefusesAnOutputFolderThatHoldsItsInput) {
+  for (const fs::path& target : {demo_ / "plan", demo_, demo_ / "assets"}) {
+    const Result r = run("render " + (demo_ / "plan").string() + " -o " + target.string() + "/");
+    EXPECT_EQ(r.status, 2) << target << ": " << r.err;
+    EXPECT_NE(r.err.find("would replace"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::exists(demo_ / "plan" / "plan.json"));
+  EXPECT_TRUE(fs::exists(demo_ / "assets" / "grid.json"));
+}
+
 TEST_F(RenderCli, BadInputExitsTwoNamingTheFileAndKeepsTheOutput) {
   const fs::path out = scratch() / "keep";
   fs::create_directories(out);
@@ -128,6 +138,7 @@ TEST_F(RenderCli, BadInputExitsTwoNamingTheFileAndKeepsTheOutput) {
       {"render " + (demo_ / "plan").string() + " --delta-j 2", "--delta-j"},
   };
   for (const auto& [args, needle] : cases) {
+    SCOPED_TRACE(args);
     const Result r = run(args + " -o " + out.string());
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
