@@ -81,6 +81,19 @@ TEST_F(RenderCli, AssetsFolderGivesTheGridFigures) {
   EXPECT_NE(r.out.find((out / "labels.png").string()), std::string::npos);
 }
 
+TEST_F(RenderCli, WithoutCloudPcdTheViewUsesTheGridPoints) {
+  const fs::path assets = scratch() / "no-cloud";
+  fs::create_directories(assets);
+  for (const char* f : {"grid.json", "labels.png", "radius.tiff", "normals.tiff"}) fs::copy(demo_ / "assets" / f, assets / f);
+  const fs::path out = scratch() / "r-no-cloud";
+  const Result r = run("render " + assets.string() + " --only view3d -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  expectPngs(out, {"view3d"});
+  const Result with_cloud = run("render " + (demo_ / "assets").string() + " --only view3d -o " + (out.string() + "-c"));
+  ASSERT_EQ(with_cloud.status, 0) << with_cloud.err;
+  EXPECT_FALSE(slurp(out / "view3d.png") == slurp(out.string() + "-c/view3d.png"));
+}
+
 TEST_F(RenderCli, PlanFolderMatchesWhatDemoRenderedByteForByte) {
   const fs::path out = scratch() / "r-plan";
   const Result r = run("render " + (demo_ / "plan").string() + "/ -o " + out.string());
