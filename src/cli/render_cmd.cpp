@@ -143,7 +143,7 @@ void addRender(CLI::App& app, Output& out) {
   sub->add_option("input", o->input, "Assets folder (from prepare) or plan folder (from plan)")->required();
   sub->add_option("-o,--output", o->output, "Folder for the PNGs (replaced as a whole)")->required();
   sub->add_option("--only", o->only,
-                  "Comma-separated figures: radius,labels,areas,normals,view3d,plan,plan-none,track (default: all "
+                  "Comma-separated figures: radius,labels,areas,normals,normals3d,view3d,plan,plan-none,track (default: all "
                   "that the input allows)");
   sub->add_option("--assets", o->assets, "Plan folder only: the assets it was made from, if moved");
   auto* sw = sub->add_option("--sensor-width", o->sensor_width, "Assets folder only: sensor width for the areas figure (m)");

@@ -41,7 +41,15 @@ Figure make(const std::string& name, const RenderInput& in) {
       s.path = &in.plan->waypoints;
       title = "labels and the path (order " + std::string(climbcover::name(in.plan->order)) + ")";
     }
-    return view3dFigure(s, a.labels, a.frame, title);
+    return view3dFigure(s, a.labels, a.frame, "3D view (paper Fig. 7): " + title);
+  }
+  if (name == "normals3d") {
+    const GridGeometry& g = a.geometry;
+    // About 30 x 60 arrows, 2.5 cell spacings long: dense enough to see the
+    // field turn at nose and tail, sparse enough to see the skin between.
+    const Scene s = sceneFromGrid(a);
+    return view3dFigure(normalScene(a, std::max(1, g.i_max / 30), std::max(1, g.j_max / 60), 2.5 * s.spacing),
+                        a.labels, a.frame, "Normal field N in 3D (paper Fig. 9)");
   }
   throw std::logic_error("unknown figure " + name);
 }
@@ -49,7 +57,7 @@ Figure make(const std::string& name, const RenderInput& in) {
 }  // namespace
 
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {"radius", "labels", "areas", "normals",
+  static const std::vector<std::string> names = {"radius", "labels", "areas",     "normals", "normals3d",
                                                  "view3d", "plan",   "plan-none", "track"};
   return names;
 }
@@ -58,6 +66,7 @@ std::vector<std::string> availableFigures(const RenderInput& in) {
   std::vector<std::string> out = {"radius", "labels"};
   if (in.plan || in.areas_plan) out.push_back("areas");
   out.push_back("normals");
+  out.push_back("normals3d");
   out.push_back("view3d");
   if (in.plan) out.push_back("plan");
   if (in.plan_none) out.push_back("plan-none");

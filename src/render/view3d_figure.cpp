@@ -53,6 +53,21 @@ Scene sceneFromGrid(const GridAssets& a) {
   return s;
 }
 
+Scene normalScene(const GridAssets& a, int step_i, int step_j, double length) {
+  Scene s = sceneFromGrid(a);
+  const GridGeometry& g = a.geometry;
+  for (int i = 0; i < g.i_max; i += step_i)
+    for (int j = 0; j < g.j_max; j += step_j) {
+      if (std::isnan(a.radius[g.index(i, j)])) continue;
+      const Eigen::Vector3d p = a.point(i, j);
+      s.arrows.emplace_back(p, p + length * a.normalAt(i, j).normalized());
+    }
+  char buf[120];
+  std::snprintf(buf, sizeof(buf), "normal N, %.2f m long, one per %d x %d cells", length, step_i, step_j);
+  s.arrows_legend = buf;
+  return s;
+}
+
 std::vector<Viewpoint> viewpoints(const CylFrame& f) {
   return {{"side, from -x (nose on the left)", f.ex(), f.ey()},
           {"top, from +y (looking down)", -f.ey(), f.ex()},
@@ -95,6 +110,10 @@ cv::Mat renderView(const Scene& scene, const LabelTable& labels, const Viewpoint
              toVec(inspect ? kInspectBgr : kConnectBgr), bias);
     }
   }
+  // The far end's depth decides for an arrow that leaves the surface, so a
+  // small bias (one point spacing) keeps its root from being hidden.
+  for (const auto& [from, to] : scene.arrows)
+    z.line(cam.project(from), cam.project(to), 0, cv::Vec3b(0, 0, 0), scene.spacing);
   return z.image().clone();
 }
 
@@ -107,6 +126,7 @@ Figure view3dFigure(const Scene& scene, const LabelTable& labels, const CylFrame
     legend.push_back({kInspectBgr, "inspection segment p_k", LegendMark::line});
     legend.push_back({kConnectBgr, "connecting segment d_k1,k2", LegendMark::thin_line});
   }
+  if (!scene.arrows.empty()) legend.push_back({cv::Scalar(0, 0, 0), scene.arrows_legend, LegendMark::thin_line});
   for (const LabelInfo& l : labels.all())
     if (count[l.id]) legend.push_back({bgr(l.color), l.name});
   int column = 0;
@@ -118,7 +138,7 @@ Figure view3dFigure(const Scene& scene, const LabelTable& labels, const CylFrame
   const int height = kMargin + title_h + int(views.size()) * (kCaption + kViewHeight + 8) + legend_rows * kLegendRow +
                      kMargin;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  putLabel(img, "3D view (paper Fig. 7): " + title, {kMargin, kMargin + 22}, 0.7, cv::Scalar(20, 20, 20), 2);
+  putLabel(img, title, {kMargin, kMargin + 22}, 0.7, cv::Scalar(20, 20, 20), 2);
   putLabel(img, scene.source + "; orthographic, software z-buffer; shade = |N . view direction|",
            {kMargin, kMargin + 22 + 30}, 0.5);
   int y = kMargin + title_h + 8;

@@ -30,7 +30,9 @@ void ZBuffer::splat(const Projected& p, int half, const cv::Vec3b& colour) {
 void ZBuffer::line(const Projected& a, const Projected& b, int half, const cv::Vec3b& colour, double bias) {
   const double steps = std::ceil(std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
   if (!std::isfinite(steps) || steps > 1e6) return;  // off any sensible picture
-  const int n = std::max(1, int(steps));
+  // Two samples per pixel of length: with one, rounding can put consecutive
+  // samples two pixels apart and leave a hole.
+  const int n = std::max(1, 2 * int(steps));
   for (int k = 0; k <= n; ++k) {
     const double t = double(k) / n;
     splat({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.depth + t * (b.depth - a.depth) - bias}, half, colour);

@@ -26,7 +26,7 @@ TEST(FigureSet, AnAssetsFolderGivesTheGridFigures) {
   in.assets = &a;
   in.areas_plan = &p;
   const std::vector<RenderedFile> files = renderFigures(in);
-  EXPECT_EQ(names(files), (std::vector<std::string>{"radius", "labels", "areas", "normals", "view3d"}));
+  EXPECT_EQ(names(files), (std::vector<std::string>{"radius", "labels", "areas", "normals", "normals3d", "view3d"}));
   for (const RenderedFile& f : files) {
     const cv::Mat img = cv::imdecode(std::vector<uchar>(f.png.begin(), f.png.end()), cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(img.empty()) << f.name;

@@ -69,15 +69,15 @@ void expectPngs(const fs::path& dir, const std::vector<std::string>& names) {
 }  // namespace
 
 TEST_F(RenderCli, DemoRendersEverythingItMade) {
-  expectPngs(demo_ / "render", {"radius", "labels", "areas", "normals", "view3d", "plan", "plan-none"});
+  expectPngs(demo_ / "render", {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none"});
 }
 
 TEST_F(RenderCli, AssetsFolderGivesTheGridFigures) {
   const fs::path out = scratch() / "r-assets";
   const Result r = run("render " + (demo_ / "assets").string() + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  expectPngs(out, {"radius", "labels", "areas", "normals", "view3d"});
-  EXPECT_EQ(lines(r.out), 5u) << r.out;  // one line per file
+  expectPngs(out, {"radius", "labels", "areas", "normals", "normals3d", "view3d"});
+  EXPECT_EQ(lines(r.out), 6u) << r.out;  // one line per file
   EXPECT_NE(r.out.find((out / "labels.png").string()), std::string::npos);
 }
 
@@ -98,7 +98,7 @@ TEST_F(RenderCli, PlanFolderMatchesWhatDemoRenderedByteForByte) {
   const fs::path out = scratch() / "r-plan";
   const Result r = run("render " + (demo_ / "plan").string() + "/ -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::string> all = {"radius", "labels", "areas", "normals", "view3d", "plan", "plan-none"};
+  const std::vector<std::string> all = {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none"};
   expectPngs(out, all);
   for (const std::string& n : all)
     EXPECT_TRUE(slurp(out / (n + ".png")) == slurp(demo_ / "render" / (n + ".png"))) << n;

@@ -85,3 +85,49 @@ TEST(View3d, FigureStacksThreePanels) {
   EXPECT_GT(f.image.rows, 3 * kViewHeight);
   EXPECT_EQ(f.map.size(), cv::Size(kViewWidth, kViewHeight));
 }
+
+TEST(View3d, ArrowsAreDrawnAndHiddenLikeThePoints) {
+  // The side view of KnownPointsLandAtTheirPixels, with an arrow along +z
+  // from the first point: a black run along row 118 from x = 12 to 388.
+  Scene s;
+  s.points = {{0, 0, 0}, {0, 0, 10}, {0, 1, 0}};
+  s.labels = {label::kHatch, label::kWing, label::kNose};
+  s.spacing = 0.01;
+  s.arrows = {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 10)}};
+  const cv::Mat img = renderView(s, LabelTable::paper(), {"side", {1, 0, 0}, {0, 1, 0}}, {400, 200});
+  for (int x = 20; x <= 380; x += 40) EXPECT_EQ(img.at<cv::Vec3b>(118, x), cv::Vec3b(0, 0, 0)) << x;
+  // Seen from +x looking back (forward -x), an arrow behind a wall of points is hidden.
+  Scene wall;
+  for (int y = 0; y <= 40; ++y)
+    for (int z = 0; z <= 100; ++z) wall.points.push_back({0, 0.05f * y, 0.1f * z});
+  wall.labels.assign(wall.points.size(), label::kFuselage);
+  wall.spacing = 0.1;
+  wall.arrows = {{Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, 1, 9)}};  // in front, seen from +x
+  wall.arrows.push_back({Eigen::Vector3d(-1, 1, 1), Eigen::Vector3d(-1, 1, 9)});  // behind the wall
+  const cv::Mat from_plus = renderView(wall, LabelTable::paper(), {"-x", {-1, 0, 0}, {0, 1, 0}}, {400, 200});
+  const cv::Mat from_minus = renderView(wall, LabelTable::paper(), {"+x", {1, 0, 0}, {0, 1, 0}}, {400, 200});
+  auto black = [](const cv::Mat& m) {
+    std::size_t n = 0;
+    for (int y = 0; y < m.rows; ++y)
+      for (int x = 0; x < m.cols; ++x) n += m.at<cv::Vec3b>(y, x) == cv::Vec3b(0, 0, 0);
+    return n;
+  };
+  // Either side sees exactly one arrow: the one on its side of the wall.
+  EXPECT_GT(black(from_plus), 200u);
+  EXPECT_EQ(black(from_plus), black(from_minus));
+}
+
+TEST(View3d, NormalSceneHasOneArrowPerSampledCellAlongN) {
+  const GridAssets a = climbcover::testing::renderAssets();
+  const Scene s = normalScene(a, 4, 8, 0.5);
+  std::size_t expected = 0;
+  for (int i = 0; i < a.geometry.i_max; i += 4)
+    for (int j = 0; j < a.geometry.j_max; j += 8) expected += !std::isnan(a.radius[a.geometry.index(i, j)]);
+  ASSERT_EQ(s.arrows.size(), expected);
+  for (const auto& [from, to] : s.arrows) {
+    EXPECT_NEAR((to - from).norm(), 0.5, 1e-9);
+    // On the cylinder N is radial: the arrow points away from the axis.
+    const Cylindrical c0 = a.frame.toCylindrical(from), c1 = a.frame.toCylindrical(to);
+    EXPECT_NEAR(c1.rho - c0.rho, 0.5, 1e-4);
+  }
+}

@@ -4,6 +4,7 @@
 //   labels     label map L (Fig. 3b)           grid_maps.hpp
 //   areas      obstacles and areas (Fig. 5)    area_figure.hpp
 //   normals    normal field N (Fig. 9)         normal_figure.hpp
+//   normals3d  N as 3D arrows (Fig. 9)         view3d_figure.hpp (normalScene)
 //   view3d     3D views with the path (Fig. 7) view3d_figure.hpp
 //   plan       the plan (Fig. 6)               plan_figure.hpp   (plan folder)
 //   plan-none  the --order none plan (Fig. 6)  plan_figure.hpp   (when that plan exists)

@@ -6,6 +6,7 @@
 // front), each with a scale bar. Software z-buffer (zbuffer.hpp): headless.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "climbcover/core/cloud.hpp"
@@ -24,7 +25,14 @@ struct Scene {
   double spacing = 0.1;                  // typical distance between neighbouring points, metres
   std::string source;                    // what the points are, for the title
   const std::vector<Waypoint>* path = nullptr;  // drawn over the points when set
+  // Black 3D segments (the normal field's arrows, Fig. 9 in 3D), depth-tested.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arrows;
+  std::string arrows_legend;  // legend text for them
 };
+
+// The grid's points with an arrow of `length` metres along N on every cell
+// whose row and column are multiples of the steps (the 3D normal field).
+Scene normalScene(const GridAssets& assets, int step_i, int step_j, double length);
 
 // The cloud's points; spacing estimated from the grid's surface area.
 Scene sceneFromCloud(const LabelledCloud& cloud, const GridAssets& assets);
