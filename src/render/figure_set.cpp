@@ -40,6 +40,10 @@ Figure make(const std::string& name, const RenderInput& in) {
     if (in.plan) {
       s.path = &in.plan->waypoints;
       title = "labels and the path (order " + std::string(climbcover::name(in.plan->order)) + ")";
+      if (in.track) {
+        for (const TrackSample& t : in.track->samples) s.track.push_back(t.position);
+        title += " and the simulated track";
+      }
     }
     return view3dFigure(s, a.labels, a.frame, "3D view (paper Fig. 7): " + title);
   }

@@ -107,6 +107,8 @@ Figure trackFigure(const GridAssets& a, const Plan& p, const Track& t) {
   MapFigure fig(a.geometry, title, legend);
   drawPlan(fig, a, p);
   cv::Mat& img = fig.canvas();
+  // As thin as the inspection lines below it (a track follows them closely).
+  const int track_width = std::clamp(int(fig.scale() / 3), 1, 6);
   // A step that changes theta by more than half a turn wraps across the
   // seam on the map: leave it out rather than draw a line across the figure.
   for (std::size_t n = 1; n < t.samples.size(); ++n) {
@@ -115,7 +117,7 @@ Figure trackFigure(const GridAssets& a, const Plan& p, const Track& t) {
     const cv::Point2d pu = fig.pixelOf(u.theta, u.axial), pv = fig.pixelOf(v.theta, v.axial);
     if (std::abs(pv.y - pu.y) > 0.5 * fig.mapRect().height || std::abs(dt) > M_PI) continue;
     cv::line(img, cv::Point(int(std::lround(pu.x)), int(std::lround(pu.y))),
-             cv::Point(int(std::lround(pv.x)), int(std::lround(pv.y))), kTrackBgr, 2, cv::LINE_8);
+             cv::Point(int(std::lround(pv.x)), int(std::lround(pv.y))), kTrackBgr, track_width, cv::LINE_8);
   }
   return fig.finish();
 }

@@ -110,6 +110,9 @@ cv::Mat renderView(const Scene& scene, const LabelTable& labels, const Viewpoint
              toVec(inspect ? kInspectBgr : kConnectBgr), bias);
     }
   }
+  for (std::size_t n = 1; n < scene.track.size(); ++n)
+    z.line(cam.project(scene.track[n - 1]), cam.project(scene.track[n]), 0, toVec(kTrackBgr),
+           std::max(0.1, 2 * scene.spacing));
   // The far end's depth decides for an arrow that leaves the surface, so a
   // small bias (one point spacing) keeps its root from being hidden.
   for (const auto& [from, to] : scene.arrows)
@@ -126,6 +129,7 @@ Figure view3dFigure(const Scene& scene, const LabelTable& labels, const CylFrame
     legend.push_back({kInspectBgr, "inspection segment p_k", LegendMark::line});
     legend.push_back({kConnectBgr, "connecting segment d_k1,k2", LegendMark::thin_line});
   }
+  if (!scene.track.empty()) legend.push_back({kTrackBgr, "simulated track (track.csv)", LegendMark::line});
   if (!scene.arrows.empty()) legend.push_back({cv::Scalar(0, 0, 0), scene.arrows_legend, LegendMark::thin_line});
   for (const LabelInfo& l : labels.all())
     if (count[l.id]) legend.push_back({bgr(l.color), l.name});

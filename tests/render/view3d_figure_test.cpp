@@ -131,3 +131,17 @@ TEST(View3d, NormalSceneHasOneArrowPerSampledCellAlongN) {
     EXPECT_NEAR(c1.rho - c0.rho, 0.5, 1e-4);
   }
 }
+
+TEST(View3d, TheTrackIsDrawnInMagenta) {
+  const GridAssets a = climbcover::testing::renderAssets();
+  Scene s = sceneFromGrid(a);
+  // Just outside the top of the cylinder, along the axis.
+  for (int j = 0; j < 60; ++j) s.track.push_back(a.frame.toCartesian(2.05, M_PI / 2, a.geometry.axial(j)));
+  const cv::Mat top = renderView(s, a.labels, viewpoints(a.frame)[1], {700, 300});
+  const cv::Mat side = renderView(s, a.labels, viewpoints(a.frame)[0], {700, 300});
+  const auto in_top = colourCounts(top, {0, 0, top.cols, top.rows});
+  const auto in_side = colourCounts(side, {0, 0, side.cols, side.rows});
+  // From above: a run across most of the 700 px width; from the side: the top edge.
+  EXPECT_GT(in_top.count(key(kTrackBgr)) ? in_top.at(key(kTrackBgr)) : 0u, 500u);
+  EXPECT_GT(in_side.count(key(kTrackBgr)) ? in_side.at(key(kTrackBgr)) : 0u, 500u);
+}

@@ -28,6 +28,8 @@ struct Scene {
   // Black 3D segments (the normal field's arrows, Fig. 9 in 3D), depth-tested.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arrows;
   std::string arrows_legend;  // legend text for them
+  // The simulated track's 3D positions (track.csv x, y, z), in magenta.
+  std::vector<Eigen::Vector3d> track;
 };
 
 // The grid's points with an arrow of `length` metres along N on every cell
