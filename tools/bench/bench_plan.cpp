@@ -67,6 +67,30 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
   state.counters["delta_j"] = delta_j;
 }
 
+// The connections of one plan replayed on a fresh ConnectionPlanner, to
+// count A* expansions: time per expansion against grid size separates more
+// work (expansions growing faster than cells) from dearer work (cache
+// misses on a state array that no longer fits the caches).
+void expansionsBench(benchmark::State& state, const Case* c) {
+  const Plan p = plan(*c->assets, PlannerSettings{});
+  std::size_t expanded = 0;
+  std::vector<CellIndex> between;
+  for (auto _ : state) {
+    ConnectionPlanner astar(p.grids.geometry, p.grids.free);
+    expanded = 0;
+    for (const ConnectingSegment& s : p.connections) {
+      double cost = 0;
+      astar.connect(s.from, s.to, between, cost);
+      expanded += astar.expanded();
+    }
+  }
+  state.counters["expansions"] = double(expanded);
+  state.counters["ns_per_expansion"] =
+      benchmark::Counter(double(expanded) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
+  state.counters["cells"] = double(c->assets->geometry.cells());
+}
+
 // One 8-connected labelling of the free mask, as computeTraversability does
 // it twice (obstacles and free-space regions).
 void componentsBench(benchmark::State& state, const Case* c) {
@@ -155,6 +179,11 @@ int main(int argc, char** argv) {
             ->MinTime(min_time)
             ->Repetitions(reps);
       }
+      benchmark::RegisterBenchmark(("expansions/" + c.name).c_str(), expansionsBench, &c)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MinTime(min_time)
+          ->Repetitions(big ? std::min(c.repetitions, 3) : c.repetitions);
       benchmark::RegisterBenchmark(("components/" + c.name).c_str(), componentsBench, &c)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()

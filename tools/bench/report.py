@@ -258,8 +258,11 @@ if len(seq) >= 2:
     P("| stage | " + " | ".join(f"{seq[k]}→{seq[k + 1]}" for k in range(len(seq) - 1)) +
       f" | time {seq[-1]} / x1 (cells ×{cells_of(seq[-1]) / cells_of(seq[0]):.0f}) |")
     P("|---|" + "---|" * (len(seq) - 1) + "---|")
-    for st in PLAN_STAGES + ["plan", "components"]:
+    for st in PLAN_STAGES + ["plan", "components", "A* expansions"]:
         def val(g):
+            if st == "A* expansions":
+                rs = bp.get(f"expansions/{g}", [])
+                return rs[0]["expansions"] if rs else None
             if st == "plan": return med(total("areas", g))
             if st == "components": return med(cc_ms(g))
             return med(stage("areas", g, st))
@@ -274,6 +277,22 @@ if len(seq) >= 2:
       "connection between neighbours in an area is about Δj cells long, so the connecting work of a plan "
       "grows like cells, plus the A* floods of the connections between areas, which grow faster than their "
       "path length on fine grids (see below).\n")
+
+P("### A* work (`expansions`: the plan's connections replayed on a fresh planner)\n")
+P("Expansions count the work; time per expansion shows what each costs as the per-cell state outgrows the "
+  "caches (16 bytes a cell: 0.4 MB at x1, 24 MB at x64, 160 MB at 10 M). CPU time per expansion is the "
+  "benchmark's CPU time over the expansions, less disturbed by the load than the wall time.\n")
+P("| grid | cells | expansions | expansions / cells | wall ns / expansion | CPU ns / expansion |")
+P("|---|---|---|---|---|---|")
+for g in present:
+    rs = bp.get(f"expansions/{g}", [])
+    if not rs:
+        continue
+    e = rs[0]["expansions"]
+    wall = spread([r["ms"] * 1e6 / e for r in rs])
+    cpu_ = spread([r["cpu_ms"] * 1e6 / e for r in rs])
+    P(f"| {g} | {cells_of(g):,.0f} | {e:,.0f} | {e / cells_of(g):.2f} | {fmt_ms(wall)} | {fmt_ms(cpu_)} |")
+P("")
 
 # ---------------------------------------------------------------- end to end plan
 P("### plan, end to end (CLI, reading the assets and writing the plan folder)\n")
