@@ -29,11 +29,16 @@ class Tracker {
     if (plan.waypoints.empty()) throw InputError("plan", "has no waypoints to track");
     reach_ = s.reach > 0 ? s.reach : s.controller.speed * s.dt;
     for (const Waypoint& w : plan.waypoints) targets_.push_back(waypointTarget(assets, w.cell));
-    double rho_min = std::numeric_limits<double>::infinity();
-    for (const auto& t : targets_) rho_min = std::min(rho_min, t.rho);
+    // The sweep's resolution from the median radius: the smallest (a nose
+    // tip's few centimetres) made it a fraction of a millimetre, and a turn
+    // in place there a thousand sub-steps.
+    std::vector<double> radii;
+    for (const auto& t : targets_) radii.push_back(t.rho);
+    std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(radii.size() / 2), radii.end());
+    const double rho_ref = radii[radii.size() / 2];
     const double width = s.sensor_width != 0 ? s.sensor_width : plan.sensor_width;
-    sweep_.emplace_back(g, width, rho_min);
-    sweep_.emplace_back(g, width, rho_min);
+    sweep_.emplace_back(g, width, rho_ref);
+    sweep_.emplace_back(g, width, rho_ref);
     result_.sensor_width = width;
     result_.max_steps = s.max_steps > 0 ? s.max_steps : expectedSteps() * 4 + 1000;
     worst_.assign(targets_.size(), WorstPlace{});
