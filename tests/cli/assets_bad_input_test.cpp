@@ -40,10 +40,14 @@ class AssetsBadInput : public ::testing::Test {
   }
   // `info` and `plan` both refuse the folder naming `file` and `fragments`;
   // `plan` leaves no output behind.
-  void expectBothRefuse(const fs::path& dir, const fs::path& file, const std::vector<std::string>& fragments) {
+  // `info_only` for the many grid.json cases: both commands call the same
+  // readAssets, and each run of the binary costs about a second.
+  void expectBothRefuse(const fs::path& dir, const fs::path& file, const std::vector<std::string>& fragments,
+                        bool info_only = false) {
     std::vector<std::string> want{file.string()};
     want.insert(want.end(), fragments.begin(), fragments.end());
     expectRefused(s_, {"info", dir.string()}, want);
+    if (info_only) return;
     expectRefused(s_, {"plan", dir.string(), "-q", "-o", (s_ / "plan").string()}, want);
     EXPECT_FALSE(fs::exists(s_ / "plan"));
   }
@@ -95,7 +99,7 @@ TEST_F(AssetsBadInput, MissingKeysWrongTypesUnknownVersion) {
     const fs::path d = copy(c.name);
     editJson(d, c.edit);
     SCOPED_TRACE(c.name);
-    expectBothRefuse(d, d / "grid.json", c.fragments);
+    expectBothRefuse(d, d / "grid.json", c.fragments, /*info_only=*/&c != &cases[0]);
   }
   const fs::path garbage = copy("garbage");
   std::ofstream(garbage / "grid.json") << "{\"format\": \"climbcover-grid\", \"version\": 1, \"i_max\": ";

@@ -32,7 +32,9 @@ TEST(RulesBadInput, EachBrokenRulesFileNamesItsLine) {
     want.insert(want.end(), c.fragments.begin(), c.fragments.end());
     SCOPED_TRACE(c.name);
     expectRefused(s, {"inspect", mesh, "--rules", f.string()}, want);
-    expectRefused(s, {"prepare", mesh, "--rules", f.string(), "-q", "-o", (s / "a").string()}, {f.string()});
+    // prepare loads the rules the same way; once is enough to show it (each run costs a second).
+    if (std::string(c.name) == "regex")
+      expectRefused(s, {"prepare", mesh, "--rules", f.string(), "-q", "-o", (s / "a").string()}, want);
   }
   expectRefused(s, {"inspect", mesh, "--rules", (s / "absent.yaml").string()}, {(s / "absent.yaml").string()});
   EXPECT_FALSE(fs::exists(s / "a"));
