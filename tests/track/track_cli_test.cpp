@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -42,13 +43,26 @@ std::size_t lines(const std::string& s) {
   return n;
 }
 
-// One demo per test process: the plan folder every test below tracks.
+fs::path demoDir() {
+  return fs::path(CLIMBCOVER_BINARY_DIR) / "test_track_tmp" / ("demo-" + std::to_string(::getpid()));
+}
+
+// The demo's assets and plan (prepare + plan on the bundled example, as
+// `demo` makes them), once per test process (ctest runs each test as its own
+// process, in parallel), removed at exit.
 const fs::path& demo() {
   static const fs::path dir = [] {
-    const fs::path d = fs::path(CLIMBCOVER_BINARY_DIR) / "test_track_tmp" / "demo";
+    const fs::path d = demoDir();
+    const std::string data = std::string(CLIMBCOVER_SOURCE_DIR) + "/data/example/";
     fs::remove_all(d);
-    const Result r = run("demo -q -o " + d.string());
+    Result r = run("prepare -q " + data + "aircraft.obj --rules " + data + "rules.yaml -o " + (d / "assets").string());
     EXPECT_EQ(r.status, 0) << r.err;
+    r = run("plan -q " + (d / "assets").string() + " -o " + (d / "plan").string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(demoDir(), ec);
+    });
     return d;
   }();
   return dir;
