@@ -9,6 +9,7 @@ add_library(climbcover_plan STATIC
   planner.cpp
   large_buffer.cpp
 )
+find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan
   PUBLIC climbcover_core
-  PRIVATE opencv_core opencv_imgproc)
+  PRIVATE opencv_core opencv_imgproc Threads::Threads)

@@ -1,10 +1,13 @@
 #include "climbcover/plan/planner.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "climbcover/core/error.hpp"
 #include "large_buffer.hpp"
@@ -28,6 +31,57 @@ void checkGeometry(const GridGeometry& g) {
   if (g.i_max < 1 || g.j_max < 1) throw InputError("assets", "the grid is empty");
   if (!(g.dz > 0) || !std::isfinite(g.dz)) throw InputError("assets", "dz must be a positive number of metres");
   if (!(g.dtheta > 0) || !std::isfinite(g.dtheta)) throw InputError("assets", "dtheta must be positive");
+}
+
+// The connecting segments d_{k1,k2} along p.sequence. Their ends are fixed
+// by the travel order (the start, then each segment's end to the next one's
+// beginning), so the searches are independent: threads take the next
+// unplanned connection from a shared counter, each with its own planner.
+void connectAll(Plan& p, unsigned threads) {
+  const GridGeometry& g = p.grids.geometry;
+  p.connections.assign(p.sequence.size(), {});
+  CellIndex here = p.start;
+  int previous = -1;
+  for (std::size_t n = 0; n < p.sequence.size(); ++n) {
+    const int k = p.sequence[n];
+    ConnectingSegment& c = p.connections[n];
+    c.from_segment = previous;
+    c.to_segment = k;
+    c.from = here;
+    c.to = p.segments[std::size_t(k)].begin();
+    here = p.segments[std::size_t(k)].end();
+    previous = k;
+  }
+  constexpr std::size_t kParallelCells = 1'000'000;
+  if (threads == 0) threads = g.cells() >= kParallelCells ? 2 : 1;
+  threads = unsigned(std::min<std::size_t>(threads, p.connections.size()));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  const auto work = [&](std::exception_ptr& error) {
+    try {
+      ConnectionPlanner astar(g, p.grids.free);
+      std::vector<CellIndex> between;
+      while (!failed) {
+        const std::size_t n = next.fetch_add(1);
+        if (n >= p.connections.size()) break;
+        ConnectingSegment& c = p.connections[n];
+        if (!astar.connect(c.from, c.to, between, c.cost))  // same region: cannot happen
+          throw std::logic_error("plan: no connection between cells of one region");
+        c.cells = between;
+      }
+    } catch (...) {
+      error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::exception_ptr> errors(threads);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(errors[t]));
+  if (threads > 0) work(errors[0]);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace
@@ -183,24 +237,7 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   }
 
   t0 = Clock::now();
-  ConnectionPlanner astar(g, p.grids.free);
-  p.connections.reserve(p.sequence.size());
-  CellIndex here = p.start;
-  int previous = -1;
-  std::vector<CellIndex> between;
-  for (int k : p.sequence) {
-    ConnectingSegment c;
-    c.from_segment = previous;
-    c.to_segment = k;
-    c.from = here;
-    c.to = p.segments[std::size_t(k)].begin();
-    if (!astar.connect(c.from, c.to, between, c.cost))  // same region: cannot happen
-      throw std::logic_error("plan: no connection between cells of one region");
-    c.cells = between;
-    p.connections.push_back(std::move(c));
-    here = p.segments[std::size_t(k)].end();
-    previous = k;
-  }
+  connectAll(p, settings.threads);
   p.timings.connecting = msSince(t0);
 
   t0 = Clock::now();

@@ -228,6 +228,36 @@ TEST(Planner, IdenticalInputsGiveIdenticalPlans) {
   EXPECT_EQ(p.stats.path_length_m, q.stats.path_length_m);
 }
 
+TEST(Planner, ThreadsDoNotChangeThePlan) {
+  // The connections are planned by up to N threads taking them in any order;
+  // each search must give the same cells and cost as the single-threaded run.
+  for (unsigned seed : {3u, 19u}) {
+    const GridAssets a = randomAssets(seed, 90, 160, 12);
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+      PlannerSettings one = withDeltaJ(1);
+      one.order = order;
+      one.threads = 1;
+      const Plan p = plan(a, one);
+      ASSERT_GT(p.connections.size(), 10u);
+      for (unsigned threads : {2u, 3u, 8u}) {
+        PlannerSettings many = one;
+        many.threads = threads;
+        const Plan q = plan(a, many);
+        ASSERT_EQ(p.connections.size(), q.connections.size());
+        for (std::size_t n = 0; n < p.connections.size(); ++n) {
+          EXPECT_EQ(p.connections[n].from, q.connections[n].from);
+          EXPECT_EQ(p.connections[n].to, q.connections[n].to);
+          EXPECT_EQ(p.connections[n].cost, q.connections[n].cost);
+          EXPECT_EQ(p.connections[n].cells.size(), q.connections[n].cells.size());
+        }
+        ASSERT_EQ(p.waypoints.size(), q.waypoints.size());
+        for (std::size_t n = 0; n < p.waypoints.size(); ++n) ASSERT_EQ(p.waypoints[n].cell, q.waypoints[n].cell) << n;
+        EXPECT_EQ(p.stats.path_length_m, q.stats.path_length_m);
+      }
+    }
+  }
+}
+
 TEST(Planner, SortingByAreasShortensThePath) {
   // A fuselage-like layout: hatches and window strips on both sides, wing
   // roots low on the sides (one across the seam), as in the paper's Figure 7.

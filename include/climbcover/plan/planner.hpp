@@ -41,6 +41,11 @@ struct PlannerSettings {
   PlanOrder order = PlanOrder::areas;  // --order
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
+  // Threads for the connections (independent A* searches, each thread with
+  // its own search state: 16 bytes per cell). 0: two on grids of a million
+  // cells or more, where they pay for that memory, one below. The result
+  // does not depend on it (each search is deterministic).
+  unsigned threads = 0;
 };
 
 // delta_j for `geometry`, checked: throws InputError naming --sensor-width
