@@ -8,37 +8,15 @@
 #include <fstream>
 #include <string>
 
+#include "../support/cli_shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs build/climbcover with `args` (a shell fragment), capturing both streams.
-Result run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("climbcover_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(CLIMBCOVER_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string() + " </dev/null";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  return r;
-}
-
-std::size_t lines(const std::string& s) {
-  std::size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using Result = climbcover::test::ShellResult;
+using climbcover::test::lines;
+using climbcover::test::run;
+using climbcover::test::slurp;
 
 const std::string kData = std::string(CLIMBCOVER_SOURCE_DIR) + "/data/example/";
 }  // namespace

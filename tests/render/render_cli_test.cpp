@@ -8,37 +8,20 @@
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include "../support/cli_shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using Result = climbcover::test::ShellResult;
+using climbcover::test::lines;
+using climbcover::test::run;
+using climbcover::test::slurp;
 
 const fs::path& scratch() {
   static const fs::path dir = fs::temp_directory_path() / ("climbcover_render_cli_" + std::to_string(::getpid()));
   return dir;
 }
-
-Result run(const std::string& args) {
-  fs::create_directories(scratch());
-  const std::string cmd = std::string(CLIMBCOVER_EXE) + " " + args + " >" + (scratch() / "out").string() + " 2>" +
-                          (scratch() / "err").string() + " </dev/null";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  r.out = slurp(scratch() / "out");
-  r.err = slurp(scratch() / "err");
-  return r;
-}
-
-std::size_t lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
 
 // One demo for the whole file (about 3 s).
 class RenderCli : public ::testing::Test {

@@ -11,37 +11,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/cli_shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-Result run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("climbcover_track_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(CLIMBCOVER_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string() + " </dev/null";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  return r;
-}
-
-std::size_t lines(const std::string& s) {
-  std::size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using Result = climbcover::test::ShellResult;
+using climbcover::test::lines;
+using climbcover::test::run;
+using climbcover::test::slurp;
 
 fs::path demoDir() {
   return fs::path(CLIMBCOVER_BINARY_DIR) / "test_track_tmp" / ("demo-" + std::to_string(::getpid()));
