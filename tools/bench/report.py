@@ -207,7 +207,7 @@ if w16:
     target("prepare at 16× cells, end to end", "≤ 60 s", fmt_s(w16) + " s", med(w16) <= 60)
     target("prepare at 16× cells, peak memory", "≤ 6 GB", f"{r16:.0f} MB", r16 <= 6144)
 P("## Targets\n")
-P("Wall-clock medians, as the issue asks; the benchmark's CPU time (the process's, all threads) is given beside "
+P("Wall-clock medians, as the issue asks; the benchmark's CPU time (of the thread that runs the benchmark: the second connection thread of the 10 M plans is not in it) is given beside "
   "the plan figures because on a machine this loaded the wall time of one process includes the time it waits "
   "for a core: where the wall time misses a target and the CPU time meets it, the load is the reason.\n")
 P("| target | goal | measured | met |\n|---|---|---|---|")
