@@ -87,7 +87,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }
 

@@ -1,5 +1,5 @@
-// The plan folder (output version 1): path.csv, plan.json, plan.png and
-// path.ply, written through AtomicDir so that a failed or interrupted run
+// The plan folder (output version 1): path.csv, poses.csv, plan.json,
+// plan.png and path.ply, written through AtomicDir so that a failed or interrupted run
 // leaves an existing folder untouched. Identical inputs give byte-identical
 // files (plan.json leaves out the timings unless asked, see plan_json.hpp).
 #pragma once
