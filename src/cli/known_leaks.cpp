@@ -10,3 +10,9 @@
 // not build, so it is suppressed by library name, not fixed here. Leaks in
 // climbcover's own code are still reported.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+
+// LeakSanitizer prints a table of the suppressions it used at exit; that
+// would break the contract of one line on stderr for bad input (and the
+// tests that check it) whenever an assimp leak was suppressed. The
+// environment's LSAN_OPTIONS still override this.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
