@@ -13,10 +13,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-using Result = climbcover::test::ShellResult;
-using climbcover::test::lines;
-using climbcover::test::run;
-using climbcover::test::slurp;
+using namespace climbcover::test;  // run, slurp, lines: tests/support/cli_shell.hpp
+using Result = ShellResult;
 
 const std::string kData = std::string(CLIMBCOVER_SOURCE_DIR) + "/data/example/";
 }  // namespace

@@ -16,10 +16,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-using Result = climbcover::test::ShellResult;
-using climbcover::test::lines;
-using climbcover::test::run;
-using climbcover::test::slurp;
+using namespace climbcover::test;  // run, slurp, lines: tests/support/cli_shell.hpp
+using Result = ShellResult;
 
 fs::path demoDir() {
   return fs::path(CLIMBCOVER_BINARY_DIR) / "test_track_tmp" / ("demo-" + std::to_string(::getpid()));
