@@ -3,6 +3,8 @@
 add_library(climbcover_mesh STATIC
   rules.cpp
   mesh_import.cpp
+  assimp_read.cpp
+  assimp_isolated.cpp
   ply_check.cpp
   off_check.cpp
   soup_repair.cpp

@@ -76,9 +76,11 @@ bool isNumber(const std::string& tok, bool integer) {
 
 }  // namespace
 
-bool looksLikePly(const std::string& bytes) {
-  return bytes.size() >= 3 && (bytes.compare(0, 3, "ply") == 0 || bytes.compare(0, 3, "PLY") == 0) &&
-         (bytes.size() == 3 || bytes[3] == '\n' || bytes[3] == '\r' || bytes[3] == ' ');
+bool looksLikePly(const std::string& bytes, const std::string& ext) {
+  if (ext == ".ply") return true;
+  // assimp recognises the magic in any case ("plY" too), so must we.
+  auto lower = [&](std::size_t k) { return char(std::tolower(static_cast<unsigned char>(bytes[k]))); };
+  return bytes.size() >= 3 && lower(0) == 'p' && lower(1) == 'l' && lower(2) == 'y';
 }
 
 void checkPly(const std::string& bytes, const std::string& source) {

@@ -12,9 +12,10 @@
 
 namespace climbcover::detail {
 
-// True when `bytes` starts like a PLY file (assimp would pick its PLY
-// reader by content whatever the extension).
-bool looksLikePly(const std::string& bytes);
+// True when assimp would hand the file to its PLY reader: a .ply extension
+// (`ext`, lower case), or content that starts with "ply" in any case,
+// whatever follows ("ply(" makes that reader loop for ever).
+bool looksLikePly(const std::string& bytes, const std::string& ext);
 
 // Throws InputError(source, ...) naming the element, record or header line
 // that is missing or malformed.

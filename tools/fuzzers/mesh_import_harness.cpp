@@ -39,6 +39,9 @@ int meshImport(const std::uint8_t* data, std::size_t size) {
   static const Rules rules = Rules::parse("parts: []\ndefault: fuselage\n", "fuzz rules");
   ImportSettings settings;
   settings.max_triangles = 200'000;
+  // In this process: a crash in assimp must reach libFuzzer, which also
+  // cannot see coverage inside a child process.
+  settings.isolate = false;
   LabelledMesh m;
   ImportStats st;
   try {

@@ -13,6 +13,18 @@ namespace climbcover {
 struct ImportSettings {
   std::size_t max_triangles = 20'000'000;  // checked before anything large is allocated
   bool repair = true;
+  // assimp runs in a child process, so that a file that crashes one of its
+  // readers is refused (exit 2) instead of killing the command, and one that
+  // makes it loop is refused after read_timeout_s. The fuzzer turns this off
+  // to see inside assimp.
+  bool isolate = true;
+  // 0: 10 s plus 1 s per MB of file, many times what assimp needs on any
+  // format here (a 1 MB OBJ reads in 0.1 s).
+  double read_timeout_s = 0;
+  // The format checks that refuse, with the line at fault, files known to
+  // crash or hang assimp (PLY, OFF). Off only in the test that shows the
+  // child process catches what they would.
+  bool precheck = true;
 };
 
 struct ImportStats {
