@@ -215,9 +215,11 @@ RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangl
     throw InputError(file, std::string("assimp did not finish reading it in ") + secs + " s" + advice);
   } catch (const ChildDied&) {
     const int status = reap(true);
-    if (WIFSIGNALED(status)) throw InputError(file, "assimp crashed reading it (" + signalName(WTERMSIG(status)) + ")" + advice);
-    throw InputError(file, "assimp failed reading it (reader exit status " +
-                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" + advice);
+    // A sanitizer build reports a fault and exits with status 1 instead.
+    const std::string how = WIFSIGNALED(status) ? signalName(WTERMSIG(status))
+                            : WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                                : "status " + std::to_string(status);
+    throw InputError(file, "assimp crashed reading it (" + how + ")" + advice);
   } catch (...) {
     reap(false);
     throw;

@@ -112,6 +112,9 @@ TEST(AssimpIsolated, AReaderThatCrashesIsRefusedNamingTheFile) {
   ImportSettings s;
   s.precheck = false;
   const std::string e = errorOf(f, s);
-  EXPECT_EQ(e.rfind(f.string() + ": assimp crashed reading it (signal 11, SIGSEGV)", 0), 0u) << e;
+  // "(signal 11, SIGSEGV)"; a sanitizer build catches the signal, reports
+  // and exits: "(exit status 1)".
+  EXPECT_EQ(e.rfind(f.string() + ": assimp crashed reading it (", 0), 0u) << e;
+  EXPECT_NE(e.find("export it again"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
 }
