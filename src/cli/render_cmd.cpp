@@ -126,13 +126,15 @@ void run(const RenderOptions& o, const Output& out) {
 }  // namespace
 
 std::vector<fs::path> writeFigures(const fs::path& dir, const std::vector<render::RenderedFile>& files) {
-  io::AtomicDir tmp(dir);
+  io::AtomicDir out(dir);
   std::vector<fs::path> written;
-  for (const render::RenderedFile& f : files) {
-    io::writeFile(tmp.path() / (f.name + ".png"), f.png);
-    written.push_back(dir / (f.name + ".png"));
-  }
-  tmp.commit();
+  out.fill([&](const fs::path& tmp) {
+    for (const render::RenderedFile& f : files) {
+      io::writeFile(tmp / (f.name + ".png"), f.png);
+      written.push_back(dir / (f.name + ".png"));
+    }
+  });
+  out.commit();
   return written;
 }
 

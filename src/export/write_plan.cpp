@@ -28,11 +28,13 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
   const std::string ply = pathPly(plan);
   const std::string poses = posesCsv(assets, plan);
   AtomicDir out(dir);
-  writeFile(out.path() / kPathCsvFile, csv);
-  writeFile(out.path() / kPlanJsonFile, json);
-  writeFile(out.path() / kPlanPngFile, png);
-  writeFile(out.path() / kPathPlyFile, ply);
-  writeFile(out.path() / kPosesCsvFile, poses);
+  out.fill([&](const std::filesystem::path& tmp) {
+    writeFile(tmp / kPathCsvFile, csv);
+    writeFile(tmp / kPlanJsonFile, json);
+    writeFile(tmp / kPlanPngFile, png);
+    writeFile(tmp / kPathPlyFile, ply);
+    writeFile(tmp / kPosesCsvFile, poses);
+  });
   out.commit();
 }
 

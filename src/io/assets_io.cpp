@@ -62,11 +62,13 @@ void writeAssets(const fs::path& dir, const AssetsFile& a, const ExtraFiles& ext
   const std::string normals = encodeNormalsTiff(a.grid);
 
   AtomicDir out(dir);
-  writeFile(out.path() / "labels.png", labels);
-  writeFile(out.path() / "radius.tiff", radius);
-  writeFile(out.path() / "normals.tiff", normals);
-  writeFile(out.path() / "grid.json", json);
-  if (extra) extra(out.path());
+  out.fill([&](const fs::path& tmp) {
+    writeFile(tmp / "labels.png", labels);
+    writeFile(tmp / "radius.tiff", radius);
+    writeFile(tmp / "normals.tiff", normals);
+    writeFile(tmp / "grid.json", json);
+    if (extra) extra(tmp);
+  });
   out.commit();
 }
 

@@ -92,6 +92,18 @@ AtomicDir::~AtomicDir() {
   }
 }
 
+void AtomicDir::fill(const std::function<void(const fs::path&)>& write) {
+  try {
+    write(tmp_);
+  } catch (const InputError& e) {
+    std::string m = e.what();
+    const std::string from = tmp_.string(), to = target_.string();
+    for (std::size_t at = m.find(from); at != std::string::npos; at = m.find(from, at + to.size()))
+      m.replace(at, from.size(), to);
+    throw InputError(m);
+  }
+}
+
 void AtomicDir::commit() {
   std::error_code ec;
   syncPath(tmp_, O_RDONLY | O_DIRECTORY);

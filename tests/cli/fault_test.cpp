@@ -204,7 +204,9 @@ TEST(Fault, FileSizeLimitActsLikeAFullDisk) {
   const CliResult r = waitCli(startCli(prepareArgs(s / "assets"), s / "c", 1 << 20), s / "c");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("cloud.pcd"), std::string::npos) << r.err;
+  // It names the file the user asked for, not the temporary folder.
+  EXPECT_NE(r.err.find((s / "assets" / "cloud.pcd").string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("disk full"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(s / "assets"), before);
   EXPECT_EQ(siblingsOf(s.path(), "assets"), std::vector<std::string>{});

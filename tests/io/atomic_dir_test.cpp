@@ -9,6 +9,7 @@
 
 #include <fstream>
 
+#include "climbcover/core/error.hpp"
 #include "io_test_util.hpp"
 
 namespace fs = std::filesystem;
@@ -143,6 +144,26 @@ TEST(AtomicDir, RefusesATargetThatIsAFile) {
 TEST(AtomicDir, RefusesAnUnwritableParent) {
   // /proc refuses new entries even for root, unlike a chmod-ed folder.
   expectInputError([] { io::AtomicDir d("/proc/climbcover-test/out"); }, {"/proc/climbcover-test/out"});
+}
+
+TEST(AtomicDir, ErrorsWhileFillingNameTheTargetNotTheTemporary) {
+  TempDir t;
+  io::AtomicDir d(t / "out");
+  const std::string tmp = d.path().string();
+  try {
+    d.fill([](const fs::path& dir) {
+      io::writeFile(dir / "a.txt", "x");
+      throw InputError((dir / "b.txt").string(), "disk full (and again " + (dir / "c").string() + ")");
+    });
+    FAIL() << "fill swallowed the error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (t / "out" / "b.txt").string() + ": disk full (and again " + (t / "out" / "c").string() + ")");
+  }
+  // Other failures pass through untouched, and nothing was committed.
+  EXPECT_THROW(d.fill([](const fs::path&) { throw std::runtime_error("bug"); }), std::runtime_error);
+  EXPECT_FALSE(fs::exists(t / "out"));
+  EXPECT_TRUE(fs::exists(fs::path(tmp) / "a.txt"));
 }
 
 TEST(WriteFile, ReportsAFullDiskNamingTheFile) {

@@ -3,6 +3,7 @@
 // which replaces the target only when commit() is called.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace climbcover::io {
@@ -19,6 +20,11 @@ class AtomicDir {
 
   // Where to write the files.
   const std::filesystem::path& path() const { return tmp_; }
+  // Runs `write(path())`. An InputError it throws (a full disk, say) is
+  // thrown again with the temporary folder's path replaced by the target's:
+  // the user reads "assets/cloud.pcd: ...", the file they asked for, not a
+  // hidden folder that is gone by the time they look.
+  void fill(const std::function<void(const std::filesystem::path&)>& write);
   // Replaces `target` by the temporary folder: one atomic exchange
   // (renameat2 RENAME_EXCHANGE) when a target exists, so a kill at any
   // moment leaves the old folder or the new one, complete. Where the
