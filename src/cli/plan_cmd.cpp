@@ -7,6 +7,7 @@
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/write_plan.hpp"
+#include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "options.hpp"
@@ -78,6 +79,7 @@ void runPlan(const PlanOptions& o, const Output& out) {
   s.order = *order;
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
+  io::AtomicDir::checkReplaceable(o.output, io::planFolderKind());  // before the planning
 
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;

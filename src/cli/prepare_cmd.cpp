@@ -5,6 +5,7 @@
 
 #include "climbcover/cloud/cloud_io.hpp"
 #include "climbcover/core/error.hpp"
+#include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/prepare/prepare.hpp"
 #include "commands.hpp"
@@ -67,6 +68,8 @@ void runPrepare(PrepareOptions& o, const Output& out) {
     const auto v = parseNumbers(o.z_range, 2, "--z-range");
     o.s.unfold.z_range = std::array<double, 2>{v[0], v[1]};
   }
+  // Refuse a folder that is not ours before minutes of work, not after.
+  io::AtomicDir::checkReplaceable(o.output, io::assetsFolderKind());
   const PrepareResult r = prepare(o.input, o.s, [&](const std::string& s) { out.progress(s); });
   out.progress("write: " + o.output);
   // cloud.pcd goes into the same atomic folder as the grid assets.

@@ -106,6 +106,7 @@ void run(const RenderOptions& o, const Output& out) {
   }
 
   checkOutput(o.output, {input, assets_dir});
+  io::AtomicDir::checkReplaceable(o.output, figuresFolderKind());
   std::optional<LabelledCloud> cloud;
   const fs::path cloud_file = assets_dir / "cloud.pcd";
   if (fs::exists(cloud_file, ec)) cloud = readLabelledCloud(cloud_file, assets->labels);
@@ -125,8 +126,17 @@ void run(const RenderOptions& o, const Output& out) {
 
 }  // namespace
 
+const io::FolderKind& figuresFolderKind() {
+  static const io::FolderKind kind = [] {
+    io::FolderKind k{"a folder of climbcover figures", {}};
+    for (const std::string& n : render::figureNames()) k.files.push_back(n + ".png");
+    return k;
+  }();
+  return kind;
+}
+
 std::vector<fs::path> writeFigures(const fs::path& dir, const std::vector<render::RenderedFile>& files) {
-  io::AtomicDir out(dir);
+  io::AtomicDir out(dir, figuresFolderKind());
   std::vector<fs::path> written;
   out.fill([&](const fs::path& tmp) {
     for (const render::RenderedFile& f : files) {

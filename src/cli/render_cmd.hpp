@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <vector>
 
+#include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/render/figure_set.hpp"
 #include "commands.hpp"
 
 namespace climbcover::cli {
 
 void addRender(CLI::App& app, Output& out);
+
+// <figure>.png for every figure: what writeFigures may replace.
+const io::FolderKind& figuresFolderKind();
 
 // Writes each figure as dir/<name>.png through an AtomicDir (an existing
 // dir is replaced only when every file is written) and returns the paths.

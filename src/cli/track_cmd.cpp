@@ -1,6 +1,6 @@
 // `climbcover track PLAN_DIR`: the path-following simulation of issue 8
 // (paper section 4.2) on a plan folder. Writes track.csv and track.json into
-// PLAN_DIR (or -o DIR), each replaced atomically, so `render PLAN_DIR` finds
+// PLAN_DIR (or -o DIR), the two together atomically, so `render PLAN_DIR` finds
 // track.csv beside the plan it belongs to.
 #include <cmath>
 #include <cstdio>
@@ -66,12 +66,19 @@ void runTrack(TrackOptions o, const Output& out) {
   const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
   const track::TrackResult r = track::simulate(folder.assets, folder.plan, o.settings);
   const std::string csv = track::trackCsv(r), json = track::trackJson(r, o.settings);
+  // track.csv and track.json land together or not at all: the plan folder
+  // is rewritten with the rest of it carried over; a folder of its own
+  // (-o) is replaced whole, so it may hold nothing else.
   const fs::path dir = o.output.empty() ? plan_dir : fs::path(o.output);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
-  io::writeFileAtomic(dir / track::kTrackCsvFile, csv);
-  io::writeFileAtomic(dir / track::kTrackJsonFile, json);
+  const bool in_plan = fs::weakly_canonical(dir, ec) == fs::weakly_canonical(plan_dir, ec);
+  const io::FolderKind track_files{"a track folder", {track::kTrackCsvFile, track::kTrackJsonFile}};
+  io::AtomicDir folder_out(dir, track_files, in_plan ? io::Existing::update : io::Existing::replace);
+  folder_out.fill([&](const fs::path& tmp) {
+    io::writeFile(tmp / track::kTrackCsvFile, csv);
+    io::writeFile(tmp / track::kTrackJsonFile, json);
+  });
+  folder_out.commit();
   // An unfinished run still writes its files (completed: false), to show
   // where the robot stalled, but fails.
   if (!r.completed)
@@ -95,7 +102,7 @@ void addTrack(CLI::App& app, Output& out) {
   sub->add_option("plan", o->plan_dir, "Plan folder (what plan wrote); track.csv and track.json go into it")
       ->required();
   sub->add_option("--assets", o->assets, "Grid assets folder, when plan.json's recorded one has moved");
-  sub->add_option("-o,--output", o->output, "Write track.csv and track.json into this folder instead");
+  sub->add_option("-o,--output", o->output, "Write track.csv and track.json into this folder instead (replaced as a whole)");
   sub->add_option("--speed", s.controller.speed, "Forward speed in m/s")->capture_default_str();
   sub->add_option("--gain", s.controller.gain, "Proportional heading gain K in 1/s (K * dt below 2)")
       ->capture_default_str();

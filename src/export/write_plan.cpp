@@ -6,8 +6,16 @@
 #include "climbcover/export/poses_csv.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
+#include "climbcover/track/track_files.hpp"
 
 namespace climbcover::io {
+
+const FolderKind& planFolderKind() {
+  static const FolderKind kind{"a plan folder",
+                               {kPathCsvFile, kPlanJsonFile, kPlanPngFile, kPathPlyFile, kPosesCsvFile,
+                                track::kTrackCsvFile, track::kTrackJsonFile}};
+  return kind;
+}
 
 void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const Plan& plan,
                const PlanOutputOptions& options) {
@@ -27,7 +35,7 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
   const std::string png = planPng(assets, plan);
   const std::string ply = pathPly(plan);
   const std::string poses = posesCsv(assets, plan);
-  AtomicDir out(dir);
+  AtomicDir out(dir, planFolderKind());
   out.fill([&](const std::filesystem::path& tmp) {
     writeFile(tmp / kPathCsvFile, csv);
     writeFile(tmp / kPlanJsonFile, json);

@@ -39,7 +39,12 @@ AssetsFile readAssets(const fs::path& dir, const AssetLimits& limits) {
   return a;
 }
 
-void writeAssets(const fs::path& dir, const AssetsFile& a, const ExtraFiles& extra) {
+const FolderKind& assetsFolderKind() {
+  static const FolderKind kind{"an assets folder", {"grid.json", "labels.png", "radius.tiff", "normals.tiff", "cloud.pcd"}};
+  return kind;
+}
+
+void writeAssets(const fs::path& dir, const AssetsFile& a, const ExtraFiles& extra, Existing existing) {
   // Invalid assets here are the caller's bug (prepare, label import), not
   // the user's input: std::invalid_argument, which the CLI reports as an
   // internal error. Nothing is written.
@@ -61,7 +66,9 @@ void writeAssets(const fs::path& dir, const AssetsFile& a, const ExtraFiles& ext
   const std::string radius = encodeRadiusTiff(a.grid);
   const std::string normals = encodeNormalsTiff(a.grid);
 
-  AtomicDir out(dir);
+  // Updating rewrites the four files below and carries over the rest.
+  static const FolderKind rewritten{"an assets folder", {"grid.json", "labels.png", "radius.tiff", "normals.tiff"}};
+  AtomicDir out(dir, existing == Existing::update ? rewritten : assetsFolderKind(), existing);
   out.fill([&](const fs::path& tmp) {
     writeFile(tmp / "labels.png", labels);
     writeFile(tmp / "radius.tiff", radius);

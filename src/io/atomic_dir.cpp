@@ -59,6 +59,21 @@ void cleanStale(const fs::path& target) {
   for (const fs::path& p : tmp) fs::remove_all(p, ec);
 }
 
+// Existing::update: copies of everything in `from` but kind.files. Copies,
+// not hard links: the old folder is deleted after the exchange, and a link
+// would let an edit of the old copy in the meantime change the new one.
+void carryOver(const fs::path& from, const fs::path& to, const FolderKind& kind) {
+  std::error_code ec;
+  for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path f = it->path();
+    if (std::find(kind.files.begin(), kind.files.end(), f.filename().string()) != kind.files.end()) continue;
+    std::error_code cec;
+    fs::copy(f, to / f.filename(), fs::copy_options::recursive | fs::copy_options::copy_symlinks, cec);
+    if (cec) throw InputError(f.string(), "cannot carry it over into the new folder: " + cec.message());
+  }
+  if (ec) throw InputError(from.string(), "cannot list the existing folder: " + ec.message());
+}
+
 void syncPath(const fs::path& p, int flags) {
   int fd = ::open(p.c_str(), flags);
   if (fd >= 0) {
@@ -68,10 +83,35 @@ void syncPath(const fs::path& p, int flags) {
 }
 }  // namespace
 
-AtomicDir::AtomicDir(const fs::path& target) : target_(target) {
-  if (target_.filename().empty() || target_.filename() == "." || target_.filename() == "..")
-    target_ = fs::absolute(target_).lexically_normal();
-  if (target_.filename().empty()) target_ = target_.parent_path();
+namespace {
+fs::path normalTarget(const fs::path& target) {
+  fs::path t = target;
+  if (t.filename().empty() || t.filename() == "." || t.filename() == "..") t = fs::absolute(t).lexically_normal();
+  if (t.filename().empty()) t = t.parent_path();
+  return t;
+}
+}  // namespace
+
+void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind) {
+  std::error_code ec;
+  if (!fs::is_directory(target, ec)) return;
+  std::vector<std::string> foreign;
+  for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (std::find(kind.files.begin(), kind.files.end(), n) == kind.files.end()) foreign.push_back(n);
+  }
+  if (ec) throw InputError(target.string(), "cannot list the existing folder: " + ec.message());
+  if (foreign.empty()) return;
+  std::sort(foreign.begin(), foreign.end());
+  const std::string more = foreign.size() > 1 ? " and " + std::to_string(foreign.size() - 1) + " more" : "";
+  throw InputError(target.string(), "holds '" + foreign.front() + "'" + more + ", which is not part of " + kind.what +
+                                        "; the output folder is replaced whole, so name a new or empty folder, or one "
+                                        "climbcover wrote");
+}
+
+AtomicDir::AtomicDir(const fs::path& target, const FolderKind& kind, Existing existing)
+    : target_(normalTarget(target)) {
+  if (existing == Existing::replace) checkReplaceable(target_, kind);
   std::error_code ec;
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
@@ -83,6 +123,14 @@ AtomicDir::AtomicDir(const fs::path& target) : target_(target) {
   if (!fs::create_directory(tmp_, ec) || ec)
     throw InputError(target_.string(), "cannot write in " + parent.string() + ": " +
                                            (ec ? ec.message() : std::string("folder exists")));
+  if (existing == Existing::update && fs::is_directory(target_, ec)) {
+    try {
+      carryOver(target_, tmp_, kind);
+    } catch (...) {
+      fs::remove_all(tmp_, ec);  // no destructor runs for a throwing constructor
+      throw;
+    }
+  }
 }
 
 AtomicDir::~AtomicDir() {

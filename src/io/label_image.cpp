@@ -292,15 +292,9 @@ ImportResult importLabelImage(const fs::path& dir, const fs::path& image, bool s
                        {"input", image.string()},
                        {"sha256", sha256Hex(bytes)},
                        {"changed", changed}});
-  // writeAssets replaces the whole folder: files it does not write itself
-  // (prepare's cloud.pcd) are copied into the new folder so they survive.
-  writeAssets(dir, a, [&](const fs::path& tmp) {
-    for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      if (!e.is_regular_file() || fs::exists(tmp / name)) continue;
-      writeFile(tmp / name, readFile(e.path()));
-    }
-  });
+  // Files writeAssets does not write itself (prepare's cloud.pcd, anything
+  // the user keeps there) are carried over into the new folder.
+  writeAssets(dir, a, {}, Existing::update);
   r.written = true;
   return r;
 }

@@ -6,6 +6,7 @@ add_dependencies(test_cli climbcover)
 climbcover_test(test_cli_bad_input
   SOURCES mesh_import_bad_input_test.cpp cloud_io_bad_input_test.cpp rules_bad_input_test.cpp
           assets_bad_input_test.cpp label_image_bad_input_test.cpp plan_options_bad_input_test.cpp fault_test.cpp
+          output_folder_test.cpp
   LIBS climbcover_io opencv_core opencv_imgcodecs)
 target_compile_definitions(test_cli_bad_input PRIVATE CLIMBCOVER_EXE="$<TARGET_FILE:climbcover>")
 add_dependencies(test_cli_bad_input climbcover)

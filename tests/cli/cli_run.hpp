@@ -108,4 +108,18 @@ inline std::vector<std::pair<std::string, std::string>> snapshot(const std::file
   return out;
 }
 
+using Snapshot = std::vector<std::pair<std::string, std::string>>;
+
+// Entries of `dir` that belong to writes of `name`: `.<name>.*`, the
+// temporary and set-aside folders a finished command must not leave.
+inline std::vector<std::string> siblingsOf(const std::filesystem::path& dir, const std::string& name) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("." + name + ".", 0) == 0) out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace climbcover::clitest

@@ -15,24 +15,12 @@
 
 namespace fs = std::filesystem;
 using namespace climbcover::clitest;
-using Snapshot = std::vector<std::pair<std::string, std::string>>;
 
 namespace {
 
 std::vector<std::string> prepareArgs(const fs::path& out, const std::string& dz = "0.24") {
   return {"prepare", exampleDir() + "aircraft.obj", "--rules", exampleDir() + "rules.yaml", "--dz", dz, "-q",
           "-o", out.string()};
-}
-
-// Entries of `dir` that belong to writes of `name`: `.<name>.*`.
-std::vector<std::string> siblingsOf(const fs::path& dir, const std::string& name) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("." + name + ".", 0) == 0) out.push_back(n);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 // Files in the first temporary sibling of `name`, or -1 when there is none.

@@ -34,16 +34,27 @@ TEST(WritePlan, WritesTheFourFilesAndReplacesAtomically) {
   for (const char* f : {io::kPathCsvFile, io::kPlanJsonFile, io::kPlanPngFile, io::kPathPlyFile})
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   EXPECT_EQ(io::readFile(dir / io::kPathCsvFile), io::pathCsv(a.geometry, p));
-  // A second plan replaces the folder as a whole: no stale file survives.
-  io::writeFile(dir / "stale.txt", "x");
+  // A second plan replaces the folder as a whole: no stale file survives
+  // (the track of the previous plan, say).
+  io::writeFile(dir / "track.csv", "x");
   PlannerSettings s;
   s.delta_j = 2;
   io::writePlan(dir, a, plan(a, s));
-  EXPECT_FALSE(fs::exists(dir / "stale.txt"));
+  EXPECT_FALSE(fs::exists(dir / "track.csv"));
   EXPECT_EQ(nlohmann::json::parse(io::readFile(dir / io::kPlanJsonFile))["delta_j"], 2);
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir.parent_path())) entries += e.path().filename().string().find(".tmp") != std::string::npos;
   EXPECT_EQ(entries, 0u) << "temporary folders left behind";
+}
+
+TEST(WritePlan, RefusesAFolderHoldingSomethingElse) {
+  const GridAssets a = exportAssets();
+  const fs::path dir = scratch("foreign");
+  fs::create_directories(dir);
+  io::writeFile(dir / "notes.txt", "the user's");
+  EXPECT_THROW(io::writePlan(dir, a, exportPlan(a)), InputError);
+  EXPECT_EQ(io::readFile(dir / "notes.txt"), "the user's");
+  EXPECT_FALSE(fs::exists(dir / io::kPathCsvFile));
 }
 
 TEST(WritePlan, IdenticalInputsGiveIdenticalBytes) {

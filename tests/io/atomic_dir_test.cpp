@@ -18,6 +18,11 @@ using climbcover::iotest::expectInputError;
 using climbcover::iotest::TempDir;
 
 namespace {
+// The names these tests' folders hold.
+const io::FolderKind kTestKind{"a test folder",
+                               {"a.txt", "old.txt", "new.txt", "stale.txt", "fresh.txt", "current.txt", "previous.txt",
+                                "n.txt"}};
+
 // Everything in `dir` except the names listed: leftovers of temp folders.
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> out;
@@ -30,7 +35,7 @@ std::vector<std::string> entries(const fs::path& dir) {
 TEST(AtomicDir, CommitCreatesTheFolderAndLeavesNoTemporary) {
   TempDir t;
   {
-    io::AtomicDir d(t / "out");
+    io::AtomicDir d(t / "out", kTestKind);
     EXPECT_FALSE(fs::exists(t / "out"));  // nothing visible before commit
     EXPECT_EQ(d.path().parent_path(), t.path());
     io::writeFile(d.path() / "a.txt", "hello");
@@ -45,7 +50,7 @@ TEST(AtomicDir, WithoutCommitTheOldFolderIsUntouched) {
   fs::create_directory(t / "out");
   io::writeFile(t / "out" / "old.txt", "old");
   {
-    io::AtomicDir d(t / "out");
+    io::AtomicDir d(t / "out", kTestKind);
     io::writeFile(d.path() / "new.txt", "new");
     // destroyed without commit(), like a run that fails half way
   }
@@ -59,7 +64,7 @@ TEST(AtomicDir, CommitReplacesAnExistingFolderWhole) {
   fs::create_directory(t / "out");
   io::writeFile(t / "out" / "stale.txt", "stale");
   {
-    io::AtomicDir d(t / "out");
+    io::AtomicDir d(t / "out", kTestKind);
     io::writeFile(d.path() / "fresh.txt", "fresh");
     d.commit();
   }
@@ -91,7 +96,7 @@ TEST(AtomicDir, LeftoversOfKilledRunsAreRemovedByTheNextWrite) {
   const fs::path other = t / (".other.tmp-" + dead + "-0");  // another target's: not ours to touch
   fs::create_directory(other);
   {
-    io::AtomicDir d(t / "out");
+    io::AtomicDir d(t / "out", kTestKind);
     EXPECT_FALSE(fs::exists(half));
     EXPECT_TRUE(fs::exists(live));
     EXPECT_TRUE(fs::exists(other));
@@ -110,7 +115,7 @@ TEST(AtomicDir, OldFolderOfACommitKilledBetweenRenamesIsPutBack) {
   io::writeFile(aside / "previous.txt", "previous");
   const fs::path half = t / (".out.tmp-" + dead + "-2");
   fs::create_directory(half);
-  { io::AtomicDir d(t / "out"); }  // not committed: only the repair is seen
+  { io::AtomicDir d(t / "out", kTestKind); }  // not committed: only the repair is seen
   EXPECT_EQ(io::readFile(t / "out" / "previous.txt"), "previous");
   EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
 }
@@ -119,7 +124,7 @@ TEST(AtomicDir, CommitOverAnExistingFolderLeavesNoSibling) {
   // The exchange leaves the old folder under the temporary name; it must go.
   TempDir t;
   for (int k = 0; k < 3; ++k) {
-    io::AtomicDir d(t / "out");
+    io::AtomicDir d(t / "out", kTestKind);
     io::writeFile(d.path() / "n.txt", std::to_string(k));
     d.commit();
     EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
@@ -129,7 +134,7 @@ TEST(AtomicDir, CommitOverAnExistingFolderLeavesNoSibling) {
 
 TEST(AtomicDir, CreatesMissingParents) {
   TempDir t;
-  io::AtomicDir d(t / "a" / "b" / "out");
+  io::AtomicDir d(t / "a" / "b" / "out", kTestKind);
   d.commit();
   EXPECT_TRUE(fs::is_directory(t / "a" / "b" / "out"));
 }
@@ -137,18 +142,18 @@ TEST(AtomicDir, CreatesMissingParents) {
 TEST(AtomicDir, RefusesATargetThatIsAFile) {
   TempDir t;
   io::writeFile(t / "out", "a file");
-  expectInputError([&] { io::AtomicDir d(t / "out"); }, {(t / "out").string(), "not a folder"});
+  expectInputError([&] { io::AtomicDir d(t / "out", kTestKind); }, {(t / "out").string(), "not a folder"});
   EXPECT_EQ(io::readFile(t / "out"), "a file");
 }
 
 TEST(AtomicDir, RefusesAnUnwritableParent) {
   // /proc refuses new entries even for root, unlike a chmod-ed folder.
-  expectInputError([] { io::AtomicDir d("/proc/climbcover-test/out"); }, {"/proc/climbcover-test/out"});
+  expectInputError([] { io::AtomicDir d("/proc/climbcover-test/out", kTestKind); }, {"/proc/climbcover-test/out"});
 }
 
 TEST(AtomicDir, ErrorsWhileFillingNameTheTargetNotTheTemporary) {
   TempDir t;
-  io::AtomicDir d(t / "out");
+  io::AtomicDir d(t / "out", kTestKind);
   const std::string tmp = d.path().string();
   try {
     d.fill([](const fs::path& dir) {
@@ -164,6 +169,50 @@ TEST(AtomicDir, ErrorsWhileFillingNameTheTargetNotTheTemporary) {
   EXPECT_THROW(d.fill([](const fs::path&) { throw std::runtime_error("bug"); }), std::runtime_error);
   EXPECT_FALSE(fs::exists(t / "out"));
   EXPECT_TRUE(fs::exists(fs::path(tmp) / "a.txt"));
+}
+
+TEST(AtomicDir, RefusesToReplaceAFolderHoldingSomethingElse) {
+  // `plan assets -o .` used to replace the working folder, the user's files
+  // with it.
+  TempDir t;
+  fs::create_directories(t / "out");
+  io::writeFile(t / "out" / "a.txt", "ours");
+  io::writeFile(t / "out" / "notes.txt", "the user's");
+  io::writeFile(t / "out" / "more.txt", "the user's too");
+  const std::string why = "holds 'more.txt' and 1 more, which is not part of a test folder";
+  expectInputError([&] { io::AtomicDir::checkReplaceable(t / "out", kTestKind); }, {(t / "out").string(), why});
+  expectInputError([&] { io::AtomicDir d(t / "out", kTestKind); }, {(t / "out").string(), why});
+  EXPECT_EQ(entries(t / "out"), (std::vector<std::string>{"a.txt", "more.txt", "notes.txt"}));
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});  // no temporary left
+  // "." names the same folder.
+  const fs::path here = fs::current_path();
+  fs::current_path(t / "out");
+  EXPECT_THROW(io::AtomicDir::checkReplaceable(".", kTestKind), InputError);
+  fs::current_path(here);
+  // An empty folder, or one holding only the kind's files, is replaceable.
+  fs::remove(t / "out" / "notes.txt");
+  fs::remove(t / "out" / "more.txt");
+  EXPECT_NO_THROW(io::AtomicDir::checkReplaceable(t / "out", kTestKind));
+  EXPECT_NO_THROW(io::AtomicDir::checkReplaceable(t / "missing", kTestKind));
+}
+
+TEST(AtomicDir, UpdateCarriesOverEverythingButTheRewrittenFiles) {
+  TempDir t;
+  fs::create_directories(t / "out");
+  io::writeFile(t / "out" / "a.txt", "old a");
+  io::writeFile(t / "out" / "notes.txt", "the user's");
+  fs::create_directories(t / "out" / "sub");
+  io::writeFile(t / "out" / "sub" / "deep.txt", "deep");
+  {
+    io::AtomicDir d(t / "out", io::FolderKind{"a test folder", {"a.txt"}}, io::Existing::update);
+    EXPECT_FALSE(fs::exists(d.path() / "a.txt"));  // the writer's to write
+    io::writeFile(d.path() / "a.txt", "new a");
+    d.commit();
+  }
+  EXPECT_EQ(io::readFile(t / "out" / "a.txt"), "new a");
+  EXPECT_EQ(io::readFile(t / "out" / "notes.txt"), "the user's");
+  EXPECT_EQ(io::readFile(t / "out" / "sub" / "deep.txt"), "deep");
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
 }
 
 TEST(WriteFile, ReportsAFullDiskNamingTheFile) {

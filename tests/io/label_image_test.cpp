@@ -19,7 +19,8 @@ namespace {
 
 std::map<std::string, std::string> bytesOf(const fs::path& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out[e.path().filename().string()] = io::readFile(e.path());
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) out[e.path().filename().string()] = io::readFile(e.path());
   return out;
 }
 
@@ -81,6 +82,9 @@ TEST(LabelImage, ExportThenImportWithoutEditChangesNoByte) {
 TEST(LabelImage, EditChangesExactlyTheEditedCellsAndRecordsThem) {
   Fixture f;
   io::writeFile(f.assets / "cloud.pcd", "extra file from prepare");
+  // Whatever else the user keeps in the folder survives the rewrite too.
+  fs::create_directories(f.assets / "edits");
+  io::writeFile(f.assets / "edits" / "door.png", "the user's");
   cv::Mat m = f.read();
   for (int i = 5; i <= 6; ++i)
     for (int j = 5; j <= 7; ++j) m.at<cv::Vec3b>(i, j) = kHatchBgr;  // fuselage -> hatch
@@ -104,6 +108,7 @@ TEST(LabelImage, EditChangesExactlyTheEditedCellsAndRecordsThem) {
   EXPECT_EQ(after.at("radius.tiff"), f.before.at("radius.tiff"));
   EXPECT_EQ(after.at("normals.tiff"), f.before.at("normals.tiff"));
   EXPECT_EQ(after.at("cloud.pcd"), "extra file from prepare");
+  EXPECT_EQ(io::readFile(f.assets / "edits" / "door.png"), "the user's");
   ASSERT_EQ(b.history.size(), 1u);
   const auto& h = b.history[0];
   EXPECT_EQ(h["action"], "import-labels");

@@ -116,7 +116,7 @@ TEST_F(RenderCli, RefusesAnOutputFolderThatHoldsItsInput) {
 TEST_F(RenderCli, BadInputExitsTwoNamingTheFileAndKeepsTheOutput) {
   const fs::path out = scratch() / "keep";
   fs::create_directories(out);
-  std::ofstream(out / "old.txt") << "previous render";
+  std::ofstream(out / "radius.png") << "previous render";
   const fs::path broken = scratch() / "broken-plan";
   fs::create_directories(broken);
   fs::copy(demo_ / "plan", broken, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
@@ -137,7 +137,7 @@ TEST_F(RenderCli, BadInputExitsTwoNamingTheFileAndKeepsTheOutput) {
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
-    EXPECT_EQ(slurp(out / "old.txt"), "previous render") << args;
+    EXPECT_EQ(slurp(out / "radius.png"), "previous render") << args;
     EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1) << args;
   }
 }

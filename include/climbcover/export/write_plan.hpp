@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "climbcover/export/plan_json.hpp"
+#include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/plan/planner.hpp"
 
 namespace climbcover::io {
@@ -23,8 +24,13 @@ inline constexpr const char* kPlanJsonFile = "plan.json";
 inline constexpr const char* kPlanPngFile = "plan.png";
 inline constexpr const char* kPathPlyFile = "path.ply";
 
+// The files of a plan folder: the five above, poses.csv and track's
+// track.csv and track.json.
+const FolderKind& planFolderKind();
+
 // Encodes everything in memory, then writes the folder. Throws InputError
-// naming the folder or file when it cannot be written.
+// naming the folder or file when it cannot be written, or when an existing
+// `dir` holds anything but plan files (it is replaced whole).
 void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const Plan& plan,
                const PlanOutputOptions& options = {});
 

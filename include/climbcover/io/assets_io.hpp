@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "climbcover/core/grid.hpp"
+#include "climbcover/io/atomic_dir.hpp"
 
 namespace climbcover::io {
 
@@ -83,8 +84,14 @@ AssetsFile readAssets(const std::filesystem::path& dir, const AssetLimits& limit
 // temporary folder before it is renamed into place, so they land together;
 // if it throws, nothing replaces `dir`. Invalid assets are the caller's bug:
 // std::invalid_argument, before anything is written.
+// An existing `dir` is replaced whole only when it holds nothing but assets
+// files (assetsFolderKind), or with Existing::update (label import) keeps
+// whatever else it holds, cloud.pcd included.
 using ExtraFiles = std::function<void(const std::filesystem::path& tmp_dir)>;
-void writeAssets(const std::filesystem::path& dir, const AssetsFile& assets, const ExtraFiles& extra = {});
+void writeAssets(const std::filesystem::path& dir, const AssetsFile& assets, const ExtraFiles& extra = {},
+                 Existing existing = Existing::replace);
+// grid.json, labels.png, radius.tiff, normals.tiff and prepare's cloud.pcd.
+const FolderKind& assetsFolderKind();
 
 // --- the pieces, for reuse without the whole folder ---------------------------
 

@@ -5,15 +5,36 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace climbcover::io {
+
+// The files one kind of output folder holds. Replacing a folder deletes what
+// was in it, so an existing target is replaced only when it holds nothing
+// else: `plan assets -o .` must not wipe the user's working folder.
+struct FolderKind {
+  std::string what;                // "a plan folder", for messages
+  std::vector<std::string> files;  // every name its writers put in it
+};
+
+// What commit() does with an existing target.
+enum class Existing {
+  replace,  // the new folder replaces it whole; refused if it holds a name not in kind.files
+  update,   // everything in it but kind.files is carried over (track adding track.csv to a plan)
+};
 
 class AtomicDir {
  public:
   // Creates `<parent>/.<name>.tmp-<pid>-<n>` beside `target`, after removing
   // such leftovers of killed runs (their process no longer exists). Throws
-  // InputError when the parent folder cannot be created or written.
-  explicit AtomicDir(const std::filesystem::path& target);
+  // InputError when the parent folder cannot be created or written, or
+  // (Existing::replace) when `target` holds something `kind` does not.
+  // Existing::update copies the rest of `target` into path() at once.
+  AtomicDir(const std::filesystem::path& target, const FolderKind& kind, Existing existing = Existing::replace);
+
+  // The replace check alone, for commands to run before their long work:
+  // throws the InputError the constructor would.
+  static void checkReplaceable(const std::filesystem::path& target, const FolderKind& kind);
   ~AtomicDir();  // removes the temporary folder unless committed
   AtomicDir(const AtomicDir&) = delete;
   AtomicDir& operator=(const AtomicDir&) = delete;
