@@ -57,14 +57,20 @@ void setCells(benchmark::State& state, Size& s) {
   state.counters["points"] = double(dense(s).cloud.size());
 }
 
-void importBench(benchmark::State& state, Size* s) {
+// import: as prepare reads, assimp in a child process; import_in_process:
+// the same without the child, so that the difference is the isolation's cost.
+void importWith(benchmark::State& state, Size* s, bool isolate) {
   const Rules rules = Rules::load(g_in.rules);
+  ImportSettings settings;
+  settings.isolate = isolate;
   for (auto _ : state) {
-    LabelledMesh m = importMesh(g_in.mesh, rules);
+    LabelledMesh m = importMesh(g_in.mesh, rules, settings);
     benchmark::DoNotOptimize(m.faces.data());
   }
   setCells(state, *s);
 }
+void importBench(benchmark::State& state, Size* s) { importWith(state, s, true); }
+void importInProcessBench(benchmark::State& state, Size* s) { importWith(state, s, false); }
 
 void densifyBench(benchmark::State& state, Size* s) {
   DenseMesh& d = dense(*s);
@@ -181,6 +187,7 @@ int main(int argc, char** argv) {
     for (auto& s : list) {
       Size* p = s.get();
       if (p->factor == 1) add("import", p, importBench);
+      if (p->factor == 1) add("import_in_process", p, importInProcessBench);
       add("densify", p, densifyBench);
       add("frame", p, frameBench);
       add("normals", p, orientBench);

@@ -23,7 +23,7 @@ PAPER = {"sampling": 0.54, "ordering": 0.61, "connecting": 53.0}  # Table 2, ms
 SIZES = ["x1", "x4", "x16", "x64"]
 GRIDS = SIZES + ["wide10M", "rect10M"]
 PLAN_STAGES = ["grids", "sampling", "ordering", "connecting", "projection"]
-PREP_STAGES = ["import", "densify", "frame", "normals", "normals_pca", "unfold", "write"]
+PREP_STAGES = ["import", "import_in_process", "densify", "frame", "normals", "normals_pca", "unfold", "write"]
 
 
 def spread(values):
