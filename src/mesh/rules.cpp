@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <regex>
 
 #include "climbcover/core/error.hpp"
@@ -24,6 +26,25 @@ Rules::Rules(Rules&&) noexcept = default;
 Rules& Rules::operator=(Rules&&) noexcept = default;
 
 namespace {
+
+// libstdc++'s regex compiler reads the number of a back-reference (\12) or
+// of a repeat count (a{3,12}) into a long without checking for overflow (a
+// signed overflow, found by the fuzzer), so such numbers longer than 9
+// digits are refused before it sees them. Every backslash counts, escaped or
+// not: its escape grammar has corners (\c takes the next character, even a
+// backslash) that a second scanner would get wrong. Nothing in a part name
+// needs ten digits after a backslash or a brace.
+std::string numberTooLong(const std::string& pattern) {
+  for (std::size_t k = 0; k < pattern.size(); ++k) {
+    const char c = pattern[k];
+    if (c != '\\' && c != '{' && c != ',') continue;
+    std::size_t e = k + 1;
+    while (e < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[e]))) ++e;
+    if (e - k - 1 > 9)
+      return "the number " + pattern.substr(k + 1, 12) + "... after '" + std::string(1, c) + "' is too large";
+  }
+  return "";
+}
 
 std::string where(const std::string& source, const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
@@ -124,6 +145,8 @@ Rules Rules::parse(const std::string& text, const std::string& source) {
       Rule rule;
       rule.pattern = parseString(n, "match", source);
       const std::string desc = "rule " + std::to_string(index) + " \"" + rule.pattern + "\"";
+      if (const std::string why = numberTooLong(rule.pattern); !why.empty())
+        throw InputError(where(source, n), "invalid regular expression \"" + rule.pattern + "\": " + why);
       try {
         rule.re = std::regex(rule.pattern, std::regex::ECMAScript | std::regex::icase | std::regex::optimize);
       } catch (const std::regex_error& e) {

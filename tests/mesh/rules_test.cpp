@@ -90,6 +90,27 @@ TEST(Rules, BadRulesAreClearErrorsNamingTheFile) {
   EXPECT_NE(errorOf("\n\nparts: [ {match: 'a'").find("r.yaml:"), std::string::npos);  // with a line number
 }
 
+TEST(Rules, NumbersThatWouldOverflowTheRegexCompilerAreRefused) {
+  // Found by fuzz_rules: libstdc++ reads \<digits> and {<digits>} into a
+  // long without an overflow check.
+  for (const char* pattern : {"\\1111111111111111111111", "a{11111111111111111111}", "a{1,99999999999999999999}"}) {
+    const std::string e = errorOf(std::string("parts:\n  - {match: '") + pattern + "', label: wing}\n");
+    EXPECT_EQ(e.rfind("r.yaml:2: invalid regular expression", 0), 0u) << pattern << ": " << e;
+    EXPECT_NE(e.find("is too large"), std::string::npos) << pattern << ": " << e;
+  }
+  // Through \c, which takes the next character (a backslash here) as its
+  // own, the digits still reach the compiler as a back-reference.
+  EXPECT_NE(errorOf("parts:\n  - {match: '\\c\\\\11111111111111111111', label: wing}\n").find("is too large"),
+            std::string::npos);
+  // What a user writes is untouched: counts, escapes, and long digit runs
+  // as plain text.
+  const Rules r = Rules::parse(
+      "parts:\n  - {match: 'door\\d{1,3}', label: hatch}\n  - {match: 'skin_20240101123456', label: fuselage}\n",
+      "r.yaml");
+  EXPECT_EQ(r.classify("door12", "").label, label::kHatch);
+  EXPECT_EQ(r.classify("skin_20240101123456", "").label, label::kFuselage);
+}
+
 TEST(Rules, BuiltinRulesLabelCommonNames) {
   const Rules r = Rules::builtin();
   EXPECT_EQ(r.classify("fuselage", "").label, label::kFuselage);
