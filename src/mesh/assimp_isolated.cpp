@@ -114,7 +114,7 @@ class Reader {
   std::chrono::steady_clock::time_point deadline_;
 };
 
-[[noreturn]] void child(int fd, const std::string& file, std::size_t max_triangles) {
+[[noreturn]] void child(int fd, const std::string& file, std::size_t max_triangles, const Rules& rules) {
   // Die with the parent (a killed `prepare` must not leave assimp running),
   // and keep assimp's and a sanitizer's messages off the user's terminal:
   // the parent says in one line what happened.
@@ -134,6 +134,12 @@ class Reader {
     }
     w.u64(s.triangles);
     w.f64(s.max_abs);
+    // Then the rules, one part at a time: the parent knows which part a
+    // pattern was stuck on from how many answers came.
+    for (const MeshPart& p : s.parts) {
+      const std::int64_t k = rules.match(p.name, p.material);
+      w.bytes(&k, sizeof k);
+    }
   } catch (const InputError& e) {
     w.bytes("E", 1);
     w.str(e.what());
@@ -169,14 +175,30 @@ RawScene receive(Reader& r, const std::string& file) {
   return s;
 }
 
+
 std::string signalName(int sig) {
   const char* abbrev = ::sigabbrev_np(sig);  // "SEGV"
   return "signal " + std::to_string(sig) + (abbrev ? std::string(", SIG") + abbrev : std::string());
 }
 
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", s);
+  return text;
+}
+
+// A sanitizer build reports a fault and exits with status 1 instead of
+// dying of the signal.
+std::string howItEnded(int status) {
+  if (WIFSIGNALED(status)) return signalName(WTERMSIG(status));
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  return "status " + std::to_string(status);
+}
+
 }  // namespace
 
-RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s) {
+RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s,
+                                const Rules& rules, double match_timeout_s) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(file + ": cannot create a pipe: " + std::strerror(errno));
   const pid_t pid = ::fork();
@@ -188,7 +210,7 @@ RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangl
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child(fds[1], file, max_triangles);
+    child(fds[1], file, max_triangles, rules);
   }
   ::close(fds[1]);
   const auto deadline = std::chrono::steady_clock::now() +
@@ -204,26 +226,38 @@ RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangl
   };
   const std::string advice = ": the file is damaged, or uses something its reader cannot handle; "
                              "export it again (binary PLY, glTF or OBJ read best)";
+  RawScene s;
   try {
-    RawScene s = receive(reader, file);
-    reap(false);
-    return s;
+    s = receive(reader, file);
   } catch (const ChildTooSlow&) {
     reap(true);
-    char secs[32];
-    std::snprintf(secs, sizeof secs, "%g", timeout_s);
-    throw InputError(file, std::string("assimp did not finish reading it in ") + secs + " s" + advice);
+    throw InputError(file, "assimp did not finish reading it in " + seconds(timeout_s) + " s" + advice);
   } catch (const ChildDied&) {
     const int status = reap(true);
-    // A sanitizer build reports a fault and exits with status 1 instead.
-    const std::string how = WIFSIGNALED(status) ? signalName(WTERMSIG(status))
-                            : WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                                : "status " + std::to_string(status);
-    throw InputError(file, "assimp crashed reading it (" + how + ")" + advice);
+    throw InputError(file, "assimp crashed reading it (" + howItEnded(status) + ")" + advice);
   } catch (...) {
     reap(false);
     throw;
   }
+  // The rules' answers, under their own deadline.
+  Reader answers(fds[0], std::chrono::steady_clock::now() + std::chrono::milliseconds(long(match_timeout_s * 1000)));
+  const std::string stuck = rules.source() + ": matching part '";
+  const std::string why = ": a pattern backtracks without end (nested or overlapping repeats such as (a|a)* or "
+                          "(a+)+); simplify it";
+  for (std::size_t k = 0; k < s.parts.size(); ++k) {
+    std::int64_t index = -1;
+    try {
+      answers.bytes(&index, sizeof index);
+    } catch (const ChildTooSlow&) {
+      reap(true);
+      throw InputError(stuck + s.parts[k].name + "' took longer than " + seconds(match_timeout_s) + " s" + why);
+    } catch (const ChildDied&) {
+      throw InputError(stuck + s.parts[k].name + "' crashed (" + howItEnded(reap(true)) + ")" + why);
+    }
+    s.rule_index.push_back(int(index));
+  }
+  reap(false);
+  return s;
 }
 
 }  // namespace climbcover::detail

@@ -189,10 +189,20 @@ default: drop
                "built-in rules");
 }
 
+int Rules::match(const std::string& part, const std::string& material) const {
+  for (std::size_t k = 0; k < rules_.size(); ++k) {
+    const std::regex& re = rules_[k].re;
+    if (std::regex_search(part, re) || (!material.empty() && std::regex_search(material, re))) return int(k);
+  }
+  return -1;
+}
+
+const RuleDecision& Rules::decision(int index) const {
+  return index >= 0 && std::size_t(index) < rules_.size() ? rules_[std::size_t(index)].decision : default_;
+}
+
 RuleDecision Rules::classify(const std::string& part, const std::string& material) const {
-  for (const Rule& r : rules_)
-    if (std::regex_search(part, r.re) || (!material.empty() && std::regex_search(material, r.re))) return r.decision;
-  return default_;
+  return decision(match(part, material));
 }
 
 }  // namespace climbcover

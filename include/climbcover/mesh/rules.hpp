@@ -38,6 +38,11 @@ class Rules {
   static Rules builtin();
 
   RuleDecision classify(const std::string& part, const std::string& material) const;
+  // classify in two steps, for a caller that matches in another process:
+  // the index of the first rule that matches (-1: the default), and the
+  // decision for an index.
+  int match(const std::string& part, const std::string& material) const;
+  const RuleDecision& decision(int index) const;
   const LabelTable& labels() const { return labels_; }
   const std::string& source() const { return source_; }
   std::size_t size() const;
