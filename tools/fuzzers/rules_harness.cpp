@@ -14,8 +14,13 @@ int rules(const std::uint8_t* data, std::size_t size) {
     return 0;
   }
   // Accepted rules must classify any part name, and only into their table.
-  for (const char* part : {"fuselage", "Wing_L", "door1", "", "a_very_long_part_name_0123456789_with_tail"}) {
-    const RuleDecision d = r.classify(part, "material");
+  // The names are kept to three characters: std::regex backtracks
+  // exponentially on some patterns ((a|a)*b) and cannot be interrupted, so
+  // with longer names the fuzzer reports, as timeouts, what the product
+  // stops by matching in a child process under a deadline
+  // (ImportSettings::match_timeout_s, AssimpIsolated.APatternThatBacktracks...).
+  for (const char* part : {"Wg1", "fu", "", "a_"}) {
+    const RuleDecision d = r.classify(part, "m");
     if (!d.drop && !r.labels().find(d.label)) throw InvariantBroken("rules gave a label outside their table");
     if (d.rule.empty()) throw InvariantBroken("a decision without the rule that made it");
   }
