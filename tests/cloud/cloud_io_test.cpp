@@ -49,8 +49,9 @@ TEST(CloudIo, PcdAndPlyRoundTripPointsLabelsAndNormals) {
       EXPECT_EQ(r.labels, c.labels) << name;
       for (std::size_t k = 0; k < c.size(); ++k) EXPECT_EQ(r.points[k], c.points[k]) << name << " " << k;
       EXPECT_EQ(r.hasNormals(), normals) << name;
-      if (normals)
+      if (normals) {
         for (std::size_t k = 0; k < c.size(); ++k) EXPECT_EQ(r.normals[k], c.normals[k]) << name;
+      }
     }
 }
 

@@ -178,7 +178,9 @@ TEST(Prepare, BoxWingLeavesOnlyItsFootprintFilledInside) {
         EXPECT_EQ(l, label::kWing) << "cell " << i << "," << j << " inside the wing root";
         ++inside;
       }
-      if (far_outside) EXPECT_EQ(l, label::kFuselage) << "cell " << i << "," << j << " outside the wing root";
+      if (far_outside) {
+        EXPECT_EQ(l, label::kFuselage) << "cell " << i << "," << j << " outside the wing root";
+      }
       EXPECT_LT(std::abs(a.frame.toCylindrical(p).rho - kR), 0.01);  // the wing's far part never shows
     }
   EXPECT_GT(inside, 10u);
