@@ -63,16 +63,18 @@ void runTrack(TrackOptions o, const Output& out) {
   if (!fs::is_directory(plan_dir)) throw InputError(plan_dir.string(), "is not a folder (pass the folder `plan` wrote)");
   if (!io::isPlanFolder(plan_dir))
     throw InputError((plan_dir / "plan.json").string(), "not found: " + plan_dir.string() + " is not a plan folder");
-  const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
-  const track::TrackResult r = track::simulate(folder.assets, folder.plan, o.settings);
-  const std::string csv = track::trackCsv(r), json = track::trackJson(r, o.settings);
   // track.csv and track.json land together or not at all: the plan folder
   // is rewritten with the rest of it carried over; a folder of its own
-  // (-o) is replaced whole, so it may hold nothing else.
+  // (-o) is replaced whole, so it may hold nothing else (checked before the
+  // simulation, not after).
   const fs::path dir = o.output.empty() ? plan_dir : fs::path(o.output);
   std::error_code ec;
   const bool in_plan = fs::weakly_canonical(dir, ec) == fs::weakly_canonical(plan_dir, ec);
   const io::FolderKind track_files{"a track folder", {track::kTrackCsvFile, track::kTrackJsonFile}};
+  if (!in_plan) io::AtomicDir::checkReplaceable(dir, track_files);
+  const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
+  const track::TrackResult r = track::simulate(folder.assets, folder.plan, o.settings);
+  const std::string csv = track::trackCsv(r), json = track::trackJson(r, o.settings);
   io::AtomicDir folder_out(dir, track_files, in_plan ? io::Existing::update : io::Existing::replace);
   folder_out.fill([&](const fs::path& tmp) {
     io::writeFile(tmp / track::kTrackCsvFile, csv);

@@ -59,6 +59,10 @@ void cleanStale(const fs::path& target) {
   for (const fs::path& p : tmp) fs::remove_all(p, ec);
 }
 
+bool isKindFile(const FolderKind& kind, const std::string& name) {
+  return std::find(kind.files.begin(), kind.files.end(), name) != kind.files.end();
+}
+
 // Existing::update: copies of everything in `from` but kind.files. Copies,
 // not hard links: the old folder is deleted after the exchange, and a link
 // would let an edit of the old copy in the meantime change the new one.
@@ -66,7 +70,7 @@ void carryOver(const fs::path& from, const fs::path& to, const FolderKind& kind)
   std::error_code ec;
   for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path f = it->path();
-    if (std::find(kind.files.begin(), kind.files.end(), f.filename().string()) != kind.files.end()) continue;
+    if (isKindFile(kind, f.filename().string())) continue;
     std::error_code cec;
     fs::copy(f, to / f.filename(), fs::copy_options::recursive | fs::copy_options::copy_symlinks, cec);
     if (cec) throw InputError(f.string(), "cannot carry it over into the new folder: " + cec.message());
@@ -98,7 +102,7 @@ void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind)
   std::vector<std::string> foreign;
   for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string n = it->path().filename().string();
-    if (std::find(kind.files.begin(), kind.files.end(), n) == kind.files.end()) foreign.push_back(n);
+    if (!isKindFile(kind, n)) foreign.push_back(n);
   }
   if (ec) throw InputError(target.string(), "cannot list the existing folder: " + ec.message());
   if (foreign.empty()) return;
