@@ -35,6 +35,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# RE2 (part rules): Debian ships only a pkg-config file for it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 # VTK (pulled in by PCL's io component) names MPI::MPI_C in its targets.

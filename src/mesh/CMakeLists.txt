@@ -1,4 +1,4 @@
-# Mesh stage: import (assimp), part rules (yaml-cpp), repair and densify (CGAL).
+# Mesh stage: import (assimp), part rules (yaml-cpp, RE2), repair and densify (CGAL).
 # CGAL is included only by soup_repair.cpp and densify.cpp.
 add_library(climbcover_mesh STATIC
   rules.cpp
@@ -12,4 +12,4 @@ add_library(climbcover_mesh STATIC
 )
 target_link_libraries(climbcover_mesh
   PUBLIC climbcover_core climbcover_io
-  PRIVATE assimp::assimp yaml-cpp CGAL::CGAL)
+  PRIVATE assimp::assimp yaml-cpp PkgConfig::RE2 CGAL::CGAL)

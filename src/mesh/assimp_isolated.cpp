@@ -114,7 +114,7 @@ class Reader {
   std::chrono::steady_clock::time_point deadline_;
 };
 
-[[noreturn]] void child(int fd, const std::string& file, std::size_t max_triangles, const Rules& rules) {
+[[noreturn]] void child(int fd, const std::string& file, std::size_t max_triangles) {
   // Die with the parent (a killed `prepare` must not leave assimp running),
   // and keep assimp's and a sanitizer's messages off the user's terminal:
   // the parent says in one line what happened.
@@ -134,12 +134,6 @@ class Reader {
     }
     w.u64(s.triangles);
     w.f64(s.max_abs);
-    // Then the rules, one part at a time: the parent knows which part a
-    // pattern was stuck on from how many answers came.
-    for (const MeshPart& p : s.parts) {
-      const std::int64_t k = rules.match(p.name, p.material);
-      w.bytes(&k, sizeof k);
-    }
   } catch (const InputError& e) {
     w.bytes("E", 1);
     w.str(e.what());
@@ -197,8 +191,7 @@ std::string howItEnded(int status) {
 
 }  // namespace
 
-RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s,
-                                const Rules& rules, double match_timeout_s) {
+RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(file + ": cannot create a pipe: " + std::strerror(errno));
   const pid_t pid = ::fork();
@@ -210,7 +203,7 @@ RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangl
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child(fds[1], file, max_triangles, rules);
+    child(fds[1], file, max_triangles);
   }
   ::close(fds[1]);
   const auto deadline = std::chrono::steady_clock::now() +
@@ -238,23 +231,6 @@ RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangl
   } catch (...) {
     reap(false);
     throw;
-  }
-  // The rules' answers, under their own deadline.
-  Reader answers(fds[0], std::chrono::steady_clock::now() + std::chrono::milliseconds(long(match_timeout_s * 1000)));
-  const std::string stuck = rules.source() + ": matching part '";
-  const std::string why = ": a pattern backtracks without end (nested or overlapping repeats such as (a|a)* or "
-                          "(a+)+); simplify it";
-  for (std::size_t k = 0; k < s.parts.size(); ++k) {
-    std::int64_t index = -1;
-    try {
-      answers.bytes(&index, sizeof index);
-    } catch (const ChildTooSlow&) {
-      reap(true);
-      throw InputError(stuck + s.parts[k].name + "' took longer than " + seconds(match_timeout_s) + " s" + why);
-    } catch (const ChildDied&) {
-      throw InputError(stuck + s.parts[k].name + "' crashed (" + howItEnded(reap(true)) + ")" + why);
-    }
-    s.rule_index.push_back(int(index));
   }
   reap(false);
   return s;

@@ -120,7 +120,7 @@ RawScene readWithAssimp(const std::string& file, std::size_t max_triangles) {
   c.visit(scene->mRootNode, aiMatrix4x4());
   if (c.triangles == 0) throw InputError(file, "holds no triangle");
 
-  return RawScene{std::move(c.parts), std::move(c.soups), c.triangles, c.max_abs, {}};
+  return RawScene{std::move(c.parts), std::move(c.soups), c.triangles, c.max_abs};
 }
 
 }  // namespace climbcover::detail

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "climbcover/mesh/labelled_mesh.hpp"
-#include "climbcover/mesh/rules.hpp"
 #include "soup_repair.hpp"
 
 namespace climbcover::detail {
@@ -19,9 +18,6 @@ struct RawScene {
   std::vector<Soup> soups;
   std::size_t triangles = 0;  // triangles in the soups
   double max_abs = 0;         // largest |coordinate| read
-  // Rules::match of each part, when the reader classified them (the child
-  // does, so that a pattern that backtracks for ever is stopped too).
-  std::vector<int> rule_index;
 };
 
 // Runs assimp on `file` in this process. Throws InputError naming `file`
@@ -32,10 +28,6 @@ RawScene readWithAssimp(const std::string& file, std::size_t max_triangles);
 // The same in a forked child: a crash (signal, sanitizer report, abort) or a
 // read that outlasts `timeout_s` seconds becomes an InputError naming `file`
 // instead of taking the caller down or hanging it.
-// The child then also matches every part against `rules`, under a deadline
-// of its own (`match_timeout_s`): a crash or a deadline there is the rules'
-// fault and names them.
-RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s,
-                                const Rules& rules, double match_timeout_s);
+RawScene readWithAssimpIsolated(const std::string& file, std::size_t max_triangles, double timeout_s);
 
 }  // namespace climbcover::detail

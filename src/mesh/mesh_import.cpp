@@ -61,8 +61,7 @@ LabelledMesh importMesh(const std::filesystem::path& file, const Rules& rules, c
   }
 
   detail::RawScene c = settings.isolate
-                           ? detail::readWithAssimpIsolated(name, settings.max_triangles, readTimeout(file, settings),
-                                                            rules, settings.match_timeout_s)
+                           ? detail::readWithAssimpIsolated(name, settings.max_triangles, readTimeout(file, settings))
                            : detail::readWithAssimp(name, settings.max_triangles);
   if (c.triangles == 0) throw InputError(name, "holds no triangle");
 
@@ -73,8 +72,7 @@ LabelledMesh importMesh(const std::filesystem::path& file, const Rules& rules, c
   for (std::size_t p = 0; p < c.parts.size(); ++p) {
     MeshPart& part = c.parts[p];
     Soup& soup = c.soups[p];
-    const RuleDecision d = c.rule_index.empty() ? rules.classify(part.name, part.material)
-                                                : rules.decision(c.rule_index[p]);
+    const RuleDecision d = rules.classify(part.name, part.material);
     part.dropped = d.drop;
     part.label = d.label;
     part.rule = d.rule;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <regex>
+#include <memory>
+
+#include <re2/re2.h>
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/atomic_dir.hpp"
@@ -13,7 +15,8 @@ namespace climbcover {
 
 struct Rules::Rule {
   std::string pattern;
-  std::regex re;
+  // Shared: RE2 objects cannot be copied, and a compiled one is immutable.
+  std::shared_ptr<const re2::RE2> re;
   RuleDecision decision;
 };
 
@@ -27,23 +30,18 @@ Rules& Rules::operator=(Rules&&) noexcept = default;
 
 namespace {
 
-// libstdc++'s regex compiler reads the number of a back-reference (\12) or
-// of a repeat count (a{3,12}) into a long without checking for overflow (a
-// signed overflow, found by the fuzzer), so such numbers longer than 9
-// digits are refused before it sees them. Every backslash counts, escaped or
-// not: its escape grammar has corners (\c takes the next character, even a
-// backslash) that a second scanner would get wrong. Nothing in a part name
-// needs ten digits after a backslash or a brace.
-std::string numberTooLong(const std::string& pattern) {
-  for (std::size_t k = 0; k < pattern.size(); ++k) {
-    const char c = pattern[k];
-    if (c != '\\' && c != '{' && c != ',') continue;
-    std::size_t e = k + 1;
-    while (e < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[e]))) ++e;
-    if (e - k - 1 > 9)
-      return "the number " + pattern.substr(k + 1, 12) + "... after '" + std::string(1, c) + "' is too large";
-  }
-  return "";
+// RE2, not std::regex: RE2 matches in time linear in the name whatever the
+// pattern, and bounds the memory a pattern may compile to. libstdc++'s
+// std::regex backtracks exponentially on patterns like (a|a)*b, cannot be
+// interrupted, and overflows a long on long repeat and back-reference
+// numbers; the fuzzer found all three in rules files. What RE2 gives up,
+// back-references and look-around, no part-name rule needs.
+std::shared_ptr<const re2::RE2> compile(const std::string& pattern) {
+  re2::RE2::Options o;
+  o.set_case_sensitive(false);
+  o.set_log_errors(false);  // the error goes into our one-line message instead
+  o.set_max_mem(std::int64_t(1) << 20);  // 1 MB: part-name patterns need a few KB
+  return std::make_shared<const re2::RE2>(pattern, o);
 }
 
 std::string where(const std::string& source, const YAML::Node& n) {
@@ -145,13 +143,9 @@ Rules Rules::parse(const std::string& text, const std::string& source) {
       Rule rule;
       rule.pattern = parseString(n, "match", source);
       const std::string desc = "rule " + std::to_string(index) + " \"" + rule.pattern + "\"";
-      if (const std::string why = numberTooLong(rule.pattern); !why.empty())
-        throw InputError(where(source, n), "invalid regular expression \"" + rule.pattern + "\": " + why);
-      try {
-        rule.re = std::regex(rule.pattern, std::regex::ECMAScript | std::regex::icase | std::regex::optimize);
-      } catch (const std::regex_error& e) {
-        throw InputError(where(source, n), "invalid regular expression \"" + rule.pattern + "\": " + e.what());
-      }
+      rule.re = compile(rule.pattern);
+      if (!rule.re->ok())
+        throw InputError(where(source, n), "invalid regular expression \"" + rule.pattern + "\": " + rule.re->error());
       const bool drop = parseBool(n, "drop", false, source);
       if (drop == bool(n["label"]))
         throw InputError(where(source, n), desc + " needs exactly one of 'label' or 'drop: true'");
@@ -189,20 +183,11 @@ default: drop
                "built-in rules");
 }
 
-int Rules::match(const std::string& part, const std::string& material) const {
-  for (std::size_t k = 0; k < rules_.size(); ++k) {
-    const std::regex& re = rules_[k].re;
-    if (std::regex_search(part, re) || (!material.empty() && std::regex_search(material, re))) return int(k);
-  }
-  return -1;
-}
-
-const RuleDecision& Rules::decision(int index) const {
-  return index >= 0 && std::size_t(index) < rules_.size() ? rules_[std::size_t(index)].decision : default_;
-}
-
 RuleDecision Rules::classify(const std::string& part, const std::string& material) const {
-  return decision(match(part, material));
+  for (const Rule& r : rules_)
+    if (re2::RE2::PartialMatch(part, *r.re) || (!material.empty() && re2::RE2::PartialMatch(material, *r.re)))
+      return r.decision;
+  return default_;
 }
 
 }  // namespace climbcover

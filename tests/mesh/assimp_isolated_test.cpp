@@ -118,26 +118,3 @@ TEST(AssimpIsolated, AReaderThatCrashesIsRefusedNamingTheFile) {
   EXPECT_NE(e.find("export it again"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
 }
-
-TEST(AssimpIsolated, APatternThatBacktracksForEverIsStoppedAtItsDeadline) {
-  // std::regex backtracks exponentially on (a|a)*b against a run of a's (a
-  // pattern like this one came from fuzz_rules) and cannot be interrupted:
-  // the child matches the part names, and the deadline names the rules.
-  const fs::path mesh = scratch() / "aaaa.obj";
-  std::ofstream(mesh) << "o " << std::string(40, 'a') << "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  const Rules rules = Rules::parse("parts:\n  - {match: '(a|a)*b', label: wing}\ndefault: fuselage\n", "r.yaml");
-  ImportSettings s;
-  s.match_timeout_s = 1;
-  std::string e;
-  try {
-    importMesh(mesh, rules, s);
-  } catch (const InputError& x) {
-    e = x.what();
-  }
-  EXPECT_EQ(e, "r.yaml: matching part '" + std::string(40, 'a') +
-                   "' took longer than 1 s: a pattern backtracks without end (nested or overlapping repeats such as "
-                   "(a|a)* or (a+)+); simplify it");
-  // The same rules classify a short name at once, in the child as in process.
-  std::ofstream(mesh) << "o aab\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  EXPECT_EQ(importMesh(mesh, rules, s).parts.at(0).label, label::kWing);
-}

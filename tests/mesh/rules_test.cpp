@@ -90,25 +90,50 @@ TEST(Rules, BadRulesAreClearErrorsNamingTheFile) {
   EXPECT_NE(errorOf("\n\nparts: [ {match: 'a'").find("r.yaml:"), std::string::npos);  // with a line number
 }
 
-TEST(Rules, NumbersThatWouldOverflowTheRegexCompilerAreRefused) {
-  // Found by fuzz_rules: libstdc++ reads \<digits> and {<digits>} into a
-  // long without an overflow check.
-  for (const char* pattern : {"\\1111111111111111111111", "a{11111111111111111111}", "a{1,99999999999999999999}"}) {
+TEST(Rules, PatternsStdRegexCouldNotCompileSafelyAreRefusedWithTheRuleLine) {
+  // RE2 has no back-references or look-around, and refuses repeat counts
+  // over 1000 and patterns that would compile to more than 1 MB.
+  for (const char* pattern :
+       {"a{1001}", "((((a{100}){100}){100}){100})", "\\c\\\\11111111111111111111", "(wing)\\1", "wing(?=let)"}) {
     const std::string e = errorOf(std::string("parts:\n  - {match: '") + pattern + "', label: wing}\n");
-    EXPECT_EQ(e.rfind("r.yaml:2: invalid regular expression", 0), 0u) << pattern << ": " << e;
-    EXPECT_NE(e.find("is too large"), std::string::npos) << pattern << ": " << e;
+    EXPECT_EQ(e.rfind("r.yaml:2: invalid regular expression \"" + std::string(pattern) + "\": ", 0), 0u)
+        << pattern << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
-  // Through \c, which takes the next character (a backslash here) as its
-  // own, the digits still reach the compiler as a back-reference.
-  EXPECT_NE(errorOf("parts:\n  - {match: '\\c\\\\11111111111111111111', label: wing}\n").find("is too large"),
-            std::string::npos);
-  // What a user writes is untouched: counts, escapes, and long digit runs
-  // as plain text.
+  // Found by fuzz_rules while rules used std::regex: libstdc++ reads the
+  // digits of a repeat count into a long without an overflow check. RE2
+  // checks, and reads a count too long to be one as text.
+  for (const char* pattern : {"a{11111111111111111111}", "a{1,99999999999999999999}"}) {
+    const Rules r = Rules::parse(std::string("parts:\n  - {match: '") + pattern + "', label: wing}\n", "r.yaml");
+    EXPECT_EQ(r.classify(std::string("x") + pattern, "").label, label::kWing) << pattern;
+    EXPECT_TRUE(r.classify("aaaa", "").drop) << pattern;
+  }
+  // What a user writes is untouched: counts, classes, escapes, anchors,
+  // and long digit runs as plain text.
   const Rules r = Rules::parse(
-      "parts:\n  - {match: 'door\\d{1,3}', label: hatch}\n  - {match: 'skin_20240101123456', label: fuselage}\n",
+      "parts:\n  - {match: '^door\\d{1,3}$', label: hatch}\n  - {match: 'skin_20240101123456', label: fuselage}\n"
+      "  - {match: '\\bwing[-_ ]?(left|right)\\b', label: wing}\n",
       "r.yaml");
   EXPECT_EQ(r.classify("door12", "").label, label::kHatch);
+  EXPECT_TRUE(r.classify("door1234", "").drop);
   EXPECT_EQ(r.classify("skin_20240101123456", "").label, label::kFuselage);
+  EXPECT_EQ(r.classify("Outer WING-Left", "").label, label::kWing);
+  EXPECT_TRUE(r.classify("wingleft2", "").drop);
+}
+
+TEST(Rules, APatternThatBacktracksExponentiallyInStdRegexMatchesALongNameAtOnce) {
+  // fuzz_rules made std::regex hang on patterns like these against a run of
+  // a's (2^n paths); RE2 walks the name once. A return is the oracle: under
+  // std::regex this test would not end.
+  const Rules r = Rules::parse(
+      "parts:\n  - {match: '(a|a)*b', label: wing}\n  - {match: '((a+)+)+c', label: engine}\n"
+      "  - {match: '(a*)*(a*)*d', label: window}\ndefault: fuselage\n",
+      "r.yaml");
+  const std::string run(100000, 'a');
+  EXPECT_EQ(r.classify(run, run).label, label::kFuselage);
+  EXPECT_EQ(r.classify(run + "b", "").label, label::kWing);
+  EXPECT_EQ(r.classify(run + "c", "").label, label::kEngine);
+  EXPECT_EQ(r.classify("", run + "d").label, label::kWindow);
 }
 
 TEST(Rules, BuiltinRulesLabelCommonNames) {

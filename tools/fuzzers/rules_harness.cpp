@@ -14,13 +14,12 @@ int rules(const std::uint8_t* data, std::size_t size) {
     return 0;
   }
   // Accepted rules must classify any part name, and only into their table.
-  // The names are kept to three characters: std::regex backtracks
-  // exponentially on some patterns ((a|a)*b) and cannot be interrupted, so
-  // with longer names the fuzzer reports, as timeouts, what the product
-  // stops by matching in a child process under a deadline
-  // (ImportSettings::match_timeout_s, AssimpIsolated.APatternThatBacktracks...).
-  for (const char* part : {"Wg1", "fu", "", "a_"}) {
-    const RuleDecision d = r.classify(part, "m");
+  // RE2 matches in time linear in the name, so a long run of one letter
+  // (on which std::regex backtracked for ever: regex-exponential-
+  // backtracking-*.yaml) must return as quickly as a short name.
+  static const std::string run(4096, 'a');
+  for (const std::string& part : {std::string("Wg1"), std::string("fu"), std::string(), std::string("a_"), run}) {
+    const RuleDecision d = r.classify(part, run);
     if (!d.drop && !r.labels().find(d.label)) throw InvariantBroken("rules gave a label outside their table");
     if (d.rule.empty()) throw InvariantBroken("a decision without the rule that made it");
   }

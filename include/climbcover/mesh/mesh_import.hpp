@@ -21,10 +21,6 @@ struct ImportSettings {
   // 0: 10 s plus 1 s per MB of file, many times what assimp needs on any
   // format here (a 1 MB OBJ reads in 0.1 s).
   double read_timeout_s = 0;
-  // The child also matches the part names against the rules: a few hundred
-  // names take microseconds, only a pattern that backtracks exponentially
-  // ((a|a)*, (a+)+; std::regex cannot be interrupted) comes near this.
-  double match_timeout_s = 10;
   // The format checks that refuse, with the line at fault, files known to
   // crash or hang assimp (PLY, OFF). Off only in the test that shows the
   // child process catches what they would.

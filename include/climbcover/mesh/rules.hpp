@@ -1,7 +1,8 @@
 // Part rules: which label each named part of a mesh gets.
 //
-// An ordered list of case-insensitive regular expressions (ECMAScript syntax)
-// searched in the part name and in the material name; the first rule that
+// An ordered list of case-insensitive regular expressions (RE2 syntax: that of
+// ECMAScript and PCRE without back-references or look-around) searched in the
+// part name and in the material name; the first rule that
 // matches wins and either assigns a label or drops the part. Unmatched parts
 // get the default. A rules file may also add labels to the paper's table.
 //
@@ -38,11 +39,6 @@ class Rules {
   static Rules builtin();
 
   RuleDecision classify(const std::string& part, const std::string& material) const;
-  // classify in two steps, for a caller that matches in another process:
-  // the index of the first rule that matches (-1: the default), and the
-  // decision for an index.
-  int match(const std::string& part, const std::string& material) const;
-  const RuleDecision& decision(int index) const;
   const LabelTable& labels() const { return labels_; }
   const std::string& source() const { return source_; }
   std::size_t size() const;
