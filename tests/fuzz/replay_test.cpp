@@ -1,5 +1,6 @@
-// Replays every committed fuzz input (seed corpora in tests/fuzz/<target>/
-// and findings in tests/fuzz/regressions/<target>/) through the same harness
+// Replays every committed fuzz input (seed corpora in tests/fuzz/<target>/,
+// findings in tests/fuzz/regressions/<target>/ and what searches learnt in
+// tests/fuzz/corpus/<target>/, `tools/fuzz --merge`) through the same harness
 // the libFuzzer executables run, in the ordinary build and under the
 // sanitizer build: a finding, once fixed, stays fixed. The harness throws
 // only when a reader breaks its contract (anything but InputError, or an
@@ -22,7 +23,7 @@ using Harness = int (*)(const std::uint8_t*, std::size_t);
 std::vector<fs::path> inputs(const std::string& target) {
   std::vector<fs::path> out;
   const fs::path base = fs::path(CLIMBCOVER_SOURCE_DIR) / "tests" / "fuzz";
-  for (const fs::path& dir : {base / target, base / "regressions" / target}) {
+  for (const fs::path& dir : {base / target, base / "regressions" / target, base / "corpus" / target}) {
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file()) out.push_back(e.path());
