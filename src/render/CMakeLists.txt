@@ -6,6 +6,7 @@ add_library(climbcover_render STATIC
   png.cpp
   map_figure.cpp
   grid_maps.cpp
+  label_layout.cpp
   area_figure.cpp
   plan_figure.cpp
   track_csv.cpp

@@ -70,6 +70,72 @@ std::vector<int> areaOfCells(const Plan& p) {
   return area;
 }
 
+std::vector<AreaLabel> areaLabels(const Plan& p, const std::vector<int>& area, const MapFigure& fig, double font) {
+  const GridGeometry& g = p.grids.geometry;
+  const std::size_t n_areas = p.areas.areas.size();
+  std::vector<std::vector<std::size_t>> cells(n_areas);
+  for (std::size_t k = 0; k < area.size(); ++k)
+    if (area[k] >= 0 && std::size_t(area[k]) < n_areas) cells[std::size_t(area[k])].push_back(k);
+
+  // Enough candidates to step round a few neighbours' labels; capped so
+  // that a figure of a fine grid stays quick.
+  constexpr std::size_t kCandidates = 4000;
+  std::vector<AreaLabel> labels;
+  std::vector<LabelRequest> requests;
+  std::vector<std::string> shorter;
+  for (std::size_t m = 0; m < n_areas; ++m) {
+    if (cells[m].empty()) continue;
+    double si = 0, sj = 0;
+    for (std::size_t k : cells[m]) {
+      si += double(k / std::size_t(g.j_max)) + 0.5;
+      sj += double(k % std::size_t(g.j_max)) + 0.5;
+    }
+    const double n = double(cells[m].size());
+    const cv::Point2d centre = fig.pixel(si / n, sj / n);
+    struct Candidate {
+      double d2;
+      std::size_t cell;
+      cv::Point at;
+    };
+    std::vector<Candidate> c;
+    c.reserve(cells[m].size());
+    for (std::size_t k : cells[m]) {
+      const cv::Point2d q = fig.pixel(double(k / std::size_t(g.j_max)) + 0.5, double(k % std::size_t(g.j_max)) + 0.5);
+      c.push_back({(q.x - centre.x) * (q.x - centre.x) + (q.y - centre.y) * (q.y - centre.y), k,
+                   cv::Point(int(std::lround(q.x)), int(std::lround(q.y)))});
+    }
+    const auto nearer = [](const Candidate& a, const Candidate& b) { return a.d2 < b.d2 || (a.d2 == b.d2 && a.cell < b.cell); };
+    const std::size_t keep = std::min(c.size(), kCandidates);
+    std::partial_sort(c.begin(), c.begin() + std::ptrdiff_t(keep), c.end(), nearer);
+    c.resize(keep);
+
+    const Area& ar = p.areas.areas[m];
+    char full[64];
+    std::snprintf(full, sizeof(full), "%zu (%d,%d,%d)", m, ar.id.n_ol, ar.id.n_or, ar.id.cpt);
+    const std::string brief = std::to_string(m);
+    LabelRequest r;
+    r.sizes = {cv::Size(textWidth(full, font) + 4, 14), cv::Size(textWidth(brief, font) + 4, 14)};
+    for (const Candidate& x : c) r.centres.push_back(x.at);
+    labels.push_back({m, full, {}});
+    shorter.push_back(brief);
+    requests.push_back(std::move(r));
+  }
+  // Fewest cells first; ties in area order.
+  std::vector<std::size_t> order(labels.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cells[labels[a].area].size() < cells[labels[b].area].size(); });
+  std::vector<LabelRequest> ordered;
+  for (std::size_t k : order) ordered.push_back(requests[k]);
+  const std::vector<PlacedLabel> placed = placeLabels(ordered, fig.mapRect());
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    AreaLabel& l = labels[order[q]];
+    l.place = placed[q];
+    if (l.place.form == 1) l.text = shorter[order[q]];
+  }
+  return labels;
+}
+
 Figure areaFigure(const GridAssets& a, const Plan& p) {
   const GridGeometry& g = a.geometry;
   const std::vector<int> area = areaOfCells(p);
@@ -82,7 +148,7 @@ Figure areaFigure(const GridAssets& a, const Plan& p) {
       {cv::Scalar(255, 255, 255), "free, swept by no segment"},
       {cv::Scalar(20, 20, 20), "m (n_ol,n_or,cpt): area index and alpha_m; -1 = grid edge (seam)", LegendMark::thin_line}};
   MapFigure fig(g, {"Obstacles and areas (paper Fig. 5, Algorithm 1)", line,
-                    "each colour is one area; its label sits at the area's centre"},
+                    "each colour is one area; its label sits on it, as near its centre as the others allow"},
                 legend);
   cv::Mat cells(g.i_max, g.j_max, CV_8UC3);
   for (int i = 0; i < g.i_max; ++i)
@@ -99,27 +165,13 @@ Figure areaFigure(const GridAssets& a, const Plan& p) {
     }
   fig.paintCells(cells);
 
-  // Labels at each area's centre of mass (of its segments' cells), drawn on
-  // a white box so they read over any colour.
+  // Labels on a white box so they read over any colour.
   cv::Mat& img = fig.canvas();
   const double font = g.i_max * fig.scale() > 500 ? 0.38 : 0.33;
-  for (std::size_t m = 0; m < p.areas.areas.size(); ++m) {
-    const Area& ar = p.areas.areas[m];
-    double si = 0, sj = 0, n = 0;
-    for (int k : ar.segments) {
-      const InspectionSegment& s = p.segments[std::size_t(k)];
-      si += 0.5 * (s.i_first + s.i_last + 1) * s.cells();
-      sj += (s.j + 0.5) * s.cells();
-      n += s.cells();
-    }
-    if (n == 0) continue;
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%zu (%d,%d,%d)", m, ar.id.n_ol, ar.id.n_or, ar.id.cpt);
-    const cv::Point2d c = fig.pixel(si / n, sj / n);
-    const int w = textWidth(buf, font);
-    const cv::Point at(int(std::lround(c.x)) - w / 2, int(std::lround(c.y)) + 4);
-    cv::rectangle(img, cv::Rect(at.x - 2, at.y - 11, w + 4, 14), cv::Scalar(255, 255, 255), cv::FILLED);
-    putLabel(img, buf, at, font);
+  for (const AreaLabel& l : areaLabels(p, area, fig, font)) {
+    const cv::Rect& b = l.place.box;
+    cv::rectangle(img, b, cv::Scalar(255, 255, 255), cv::FILLED);
+    putLabel(img, l.text, cv::Point(b.x + 2, b.y + 11), font);
   }
   return fig.finish();
 }

@@ -3,6 +3,7 @@ climbcover_test(test_render
     colormap_test.cpp
     map_figure_test.cpp
     grid_maps_test.cpp
+    label_layout_test.cpp
     area_figure_test.cpp
     plan_figure_test.cpp
     normal_figure_test.cpp

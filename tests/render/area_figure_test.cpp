@@ -64,3 +64,53 @@ TEST(AreaFigure, ShowsOneColourPerAreaAndObstaclesInGrey) {
   EXPECT_GE(grey, 0.9 * obstacle_cells * per_cell);
   EXPECT_GT(counts.at(key(kMarginGrey)), 0u);
 }
+
+TEST(AreaFigure, AreaLabelsSitOnTheirOwnAreasAndNoneCoversAnother) {
+  // A skin crowded with small hatches, so that many small areas lie side by
+  // side and labels at their centres would cover each other.
+  GridAssets a = climbcover::testing::cylinder(40, 64, 2.0, 0.25);
+  for (int i = 2; i < 38; i += 9)
+    for (int j = 3; j < 60; j += 7) climbcover::testing::paintRect(a, i, j, 3, 2, label::kHatch);
+  const Plan p = climbcover::testing::renderPlan(a);
+  ASSERT_GE(p.areas.areas.size(), 20u);
+  const std::vector<int> area = areaOfCells(p);
+  const MapFigure fig(a.geometry, {"t"}, {});
+  const std::vector<AreaLabel> labels = areaLabels(p, area, fig, 0.33);
+  ASSERT_EQ(labels.size(), p.areas.areas.size());
+  const GridGeometry& g = a.geometry;
+  std::size_t moved = 0, shortened = 0;
+  for (std::size_t x = 0; x < labels.size(); ++x) {
+    const AreaLabel& l = labels[x];
+    SCOPED_TRACE(l.text);
+    EXPECT_TRUE(l.place.clear);
+    EXPECT_EQ(l.place.box & fig.mapRect(), l.place.box);
+    const cv::Rect& b = l.place.box;
+    for (std::size_t y = x + 1; y < labels.size(); ++y)
+      EXPECT_FALSE(overlaps(cv::Rect(b.x - 3, b.y - 3, b.width + 6, b.height + 6), labels[y].place.box)) << labels[y].text;
+    // The box's centre is the centre of one of its area's cells.
+    const cv::Point c(l.place.box.x + l.place.box.width / 2, l.place.box.y + l.place.box.height / 2);
+    bool on_area = false;
+    double si = 0, sj = 0, n = 0, best = 1e300;
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j) {
+        if (area[g.index(i, j)] != int(l.area)) continue;
+        const cv::Point2d q = fig.pixel(i + 0.5, j + 0.5);
+        on_area |= cv::Point(int(std::lround(q.x)), int(std::lround(q.y))) == c;
+        si += i + 0.5, sj += j + 0.5, n += 1;
+      }
+    EXPECT_TRUE(on_area);
+    // Count the labels that had to leave the cell nearest their centre.
+    const cv::Point2d centre = fig.pixel(si / n, sj / n);
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j)
+        if (area[g.index(i, j)] == int(l.area)) {
+          const cv::Point2d q = fig.pixel(i + 0.5, j + 0.5);
+          best = std::min(best, std::hypot(q.x - centre.x, q.y - centre.y));
+        }
+    moved += std::hypot(c.x - centre.x, c.y - centre.y) > best + 1.5;
+    shortened += l.text.find('(') == std::string::npos;
+    EXPECT_EQ(l.text.rfind(std::to_string(l.area), 0), 0u);
+  }
+  // The layout was put to work: some labels did not get their first place.
+  EXPECT_GT(moved + shortened, 0u);
+}
