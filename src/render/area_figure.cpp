@@ -148,7 +148,7 @@ Figure areaFigure(const GridAssets& a, const Plan& p) {
       {cv::Scalar(255, 255, 255), "free, swept by no segment"},
       {cv::Scalar(20, 20, 20), "m (n_ol,n_or,cpt): area index and alpha_m; -1 = grid edge (seam)", LegendMark::thin_line}};
   MapFigure fig(g, {"Obstacles and areas (paper Fig. 5, Algorithm 1)", line,
-                    "each colour is one area; its label sits on it, as near its centre as the others allow"},
+                    "each colour is one area; its label sits on it, or beside it on a leader line where the others leave no room"},
                 legend);
   cv::Mat cells(g.i_max, g.j_max, CV_8UC3);
   for (int i = 0; i < g.i_max; ++i)
@@ -168,7 +168,18 @@ Figure areaFigure(const GridAssets& a, const Plan& p) {
   // Labels on a white box so they read over any colour.
   cv::Mat& img = fig.canvas();
   const double font = g.i_max * fig.scale() > 500 ? 0.38 : 0.33;
-  for (const AreaLabel& l : areaLabels(p, area, fig, font)) {
+  const std::vector<AreaLabel> labels = areaLabels(p, area, fig, font);
+  // Leader lines first, so that no line crosses a label's text: from the
+  // label's anchor (a dot on its area) to the nearest point of its box.
+  for (const AreaLabel& l : labels) {
+    if (!l.place.leader) continue;
+    const cv::Rect& b = l.place.box;
+    const cv::Point a = l.place.anchor;
+    const cv::Point end(std::clamp(a.x, b.x, b.x + b.width - 1), std::clamp(a.y, b.y, b.y + b.height - 1));
+    cv::line(img, a, end, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+    cv::circle(img, a, 2, cv::Scalar(20, 20, 20), cv::FILLED, cv::LINE_AA);
+  }
+  for (const AreaLabel& l : labels) {
     const cv::Rect& b = l.place.box;
     cv::rectangle(img, b, cv::Scalar(255, 255, 255), cv::FILLED);
     putLabel(img, l.text, cv::Point(b.x + 2, b.y + 11), font);

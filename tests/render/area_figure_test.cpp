@@ -87,8 +87,10 @@ TEST(AreaFigure, AreaLabelsSitOnTheirOwnAreasAndNoneCoversAnother) {
     const cv::Rect& b = l.place.box;
     for (std::size_t y = x + 1; y < labels.size(); ++y)
       EXPECT_FALSE(overlaps(cv::Rect(b.x - 3, b.y - 3, b.width + 6, b.height + 6), labels[y].place.box)) << labels[y].text;
-    // The box's centre is the centre of one of its area's cells.
-    const cv::Point c(l.place.box.x + l.place.box.width / 2, l.place.box.y + l.place.box.height / 2);
+    // The box's centre, or the anchor of its leader line, is the centre of
+    // one of its area's cells.
+    const cv::Point c = l.place.leader ? l.place.anchor
+                                       : cv::Point(l.place.box.x + l.place.box.width / 2, l.place.box.y + l.place.box.height / 2);
     bool on_area = false;
     double si = 0, sj = 0, n = 0, best = 1e300;
     for (int i = 0; i < g.i_max; ++i)
@@ -107,7 +109,7 @@ TEST(AreaFigure, AreaLabelsSitOnTheirOwnAreasAndNoneCoversAnother) {
           const cv::Point2d q = fig.pixel(i + 0.5, j + 0.5);
           best = std::min(best, std::hypot(q.x - centre.x, q.y - centre.y));
         }
-    moved += std::hypot(c.x - centre.x, c.y - centre.y) > best + 1.5;
+    moved += l.place.leader || std::hypot(c.x - centre.x, c.y - centre.y) > best + 1.5;
     shortened += l.text.find('(') == std::string::npos;
     EXPECT_EQ(l.text.rfind(std::to_string(l.area), 0), 0u);
   }

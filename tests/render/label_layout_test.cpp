@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace climbcover::render;
 
 namespace {
@@ -51,11 +53,32 @@ TEST(LabelLayout, TheShorterFormIsTriedOnlyWhereTheFullTextFitsNowhere) {
 }
 
 TEST(LabelLayout, ALabelThatFitsNowhereStaysAtItsFirstCandidateMarkedNotClear) {
-  const auto p = placeLabels({{{kFull}, {{100, 50}}}, {{kFull, kShort}, {{100, 50}, {105, 50}}}, {{kFull}, {}}}, kBounds);
+  // Bounds that hold one label: the second has nowhere to go, not even
+  // with a leader.
+  const cv::Rect small(0, 0, 50, 20);
+  const auto p = placeLabels({{{kFull}, {{25, 10}}}, {{kFull, kShort}, {{25, 10}, {27, 10}}}, {{kFull}, {}}}, small);
   EXPECT_TRUE(p[0].clear);
   EXPECT_FALSE(p[1].clear);
-  EXPECT_EQ(p[1].box, cv::Rect(80, 43, 40, 14));
+  EXPECT_FALSE(p[1].leader);
+  EXPECT_EQ(p[1].box, cv::Rect(5, 3, 40, 14));
   EXPECT_EQ(p[1].form, 0u);
   EXPECT_TRUE(p[2].box.empty());
   EXPECT_FALSE(p[2].clear);
+}
+
+TEST(LabelLayout, ALabelCrowdedOffItsCandidatesGoesNearbyWithALeaderAndHidesNoAnchor) {
+  // The second label's only candidate is under the first; nearby room is
+  // taken by a third label's anchor to the right, so it goes elsewhere.
+  const auto p = placeLabels({{{kFull}, {{100, 50}}}, {{kFull, kShort}, {{102, 50}}}, {{kShort}, {{150, 50}}}}, kBounds);
+  ASSERT_TRUE(p[1].clear);
+  EXPECT_TRUE(p[1].leader);
+  EXPECT_FALSE(p[0].leader);
+  EXPECT_EQ(p[1].anchor, cv::Point(102, 50));
+  EXPECT_EQ(p[1].form, 0u);  // off its area, the full text
+  const cv::Rect& b = p[1].box;
+  EXPECT_FALSE(overlaps(cv::Rect(b.x - 3, b.y - 3, b.width + 6, b.height + 6), p[0].box));
+  for (const auto& q : p) EXPECT_FALSE(b.contains(q.anchor));
+  EXPECT_EQ(b & kBounds, b);
+  // The nearest such place: 14 px boxes 3 px apart stack 17 px from the first.
+  EXPECT_LE(std::hypot(b.x + b.width / 2 - 102, b.y + b.height / 2 - 50), 17 + 3);
 }

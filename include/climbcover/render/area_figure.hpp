@@ -26,7 +26,8 @@ std::vector<int> areaOfCells(const Plan& plan);
 
 // The figure's area labels, "m (n_ol,n_or,cpt)": each centred on a cell of
 // its area, the one nearest the area's centre that no other label covers,
-// or "m" alone where the full text fits nowhere (label_layout.hpp). Small
+// or "m" alone where the full text fits nowhere on it, or else beside the
+// area with a leader line (label_layout.hpp). Small
 // areas choose first; their choices are fewest. `area_of_cells` is
 // areaOfCells(plan), `font` the Hershey scale the text is drawn at.
 struct AreaLabel {

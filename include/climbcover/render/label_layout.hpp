@@ -3,9 +3,12 @@
 // inside `bounds` and overlaps no box placed before it, trying its full
 // text first and then each shorter form over all candidates. The labels are
 // placed in the order given, so a caller puts first those with the fewest
-// places to go (a small area before a large one). A label that fits nowhere
-// takes its first candidate anyway, marked `clear = false`: on its area and
-// overlapping is better than missing.
+// places to go (a small area before a large one). A label that fits at none
+// of its candidates goes, in its full text, to the nearest clear place
+// around its first candidate (its anchor) that covers no label's anchor,
+// and is drawn with a leader line to the anchor, as on a map. Only a label
+// with no such place within `kLeaderReach` takes its first candidate anyway,
+// marked `clear = false`: overlapping is better than missing.
 #pragma once
 #include <opencv2/core.hpp>
 #include <vector>
@@ -21,7 +24,12 @@ struct PlacedLabel {
   cv::Rect box;
   std::size_t form = 0;  // index into `sizes`
   bool clear = false;    // inside the bounds and over no earlier label
+  bool leader = false;   // away from its candidates: draw a line to `anchor`
+  cv::Point anchor;      // the first candidate
 };
+
+// How far (pixels) from its anchor a leader label may go.
+inline constexpr int kLeaderReach = 200;
 
 // Boxes that touch along an edge do not overlap.
 bool overlaps(const cv::Rect& a, const cv::Rect& b);
