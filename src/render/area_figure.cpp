@@ -77,21 +77,27 @@ std::vector<AreaLabel> areaLabels(const Plan& p, const std::vector<int>& area, c
   for (std::size_t k = 0; k < area.size(); ++k)
     if (area[k] >= 0 && std::size_t(area[k]) < n_areas) cells[std::size_t(area[k])].push_back(k);
 
+  // Small areas choose first (fewest cells; ties in area order): their
+  // choices are fewest.
+  std::vector<std::size_t> order;
+  for (std::size_t m = 0; m < n_areas; ++m)
+    if (!cells[m].empty()) order.push_back(m);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return cells[x].size() < cells[y].size(); });
+
+  const auto rowCol = [&](std::size_t k) {  // the cell's centre in grid units (i, j)
+    return cv::Point2d(double(k / std::size_t(g.j_max)) + 0.5, double(k % std::size_t(g.j_max)) + 0.5);
+  };
   // Enough candidates to step round a few neighbours' labels; capped so
   // that a figure of a fine grid stays quick.
   constexpr std::size_t kCandidates = 4000;
   std::vector<AreaLabel> labels;
   std::vector<LabelRequest> requests;
-  std::vector<std::string> shorter;
-  for (std::size_t m = 0; m < n_areas; ++m) {
-    if (cells[m].empty()) continue;
-    double si = 0, sj = 0;
-    for (std::size_t k : cells[m]) {
-      si += double(k / std::size_t(g.j_max)) + 0.5;
-      sj += double(k % std::size_t(g.j_max)) + 0.5;
-    }
-    const double n = double(cells[m].size());
-    const cv::Point2d centre = fig.pixel(si / n, sj / n);
+  for (std::size_t m : order) {
+    cv::Point2d sum(0, 0);
+    for (std::size_t k : cells[m]) sum += rowCol(k);
+    const cv::Point2d mean = sum / double(cells[m].size());
+    const cv::Point2d centre = fig.pixel(mean.x, mean.y);
     struct Candidate {
       double d2;
       std::size_t cell;
@@ -100,11 +106,12 @@ std::vector<AreaLabel> areaLabels(const Plan& p, const std::vector<int>& area, c
     std::vector<Candidate> c;
     c.reserve(cells[m].size());
     for (std::size_t k : cells[m]) {
-      const cv::Point2d q = fig.pixel(double(k / std::size_t(g.j_max)) + 0.5, double(k % std::size_t(g.j_max)) + 0.5);
+      const cv::Point2d ij = rowCol(k);
+      const cv::Point2d q = fig.pixel(ij.x, ij.y);
       c.push_back({(q.x - centre.x) * (q.x - centre.x) + (q.y - centre.y) * (q.y - centre.y), k,
                    cv::Point(int(std::lround(q.x)), int(std::lround(q.y)))});
     }
-    const auto nearer = [](const Candidate& a, const Candidate& b) { return a.d2 < b.d2 || (a.d2 == b.d2 && a.cell < b.cell); };
+    const auto nearer = [](const Candidate& x, const Candidate& y) { return x.d2 < y.d2 || (x.d2 == y.d2 && x.cell < y.cell); };
     const std::size_t keep = std::min(c.size(), kCandidates);
     std::partial_sort(c.begin(), c.begin() + std::ptrdiff_t(keep), c.end(), nearer);
     c.resize(keep);
@@ -112,27 +119,20 @@ std::vector<AreaLabel> areaLabels(const Plan& p, const std::vector<int>& area, c
     const Area& ar = p.areas.areas[m];
     char full[64];
     std::snprintf(full, sizeof(full), "%zu (%d,%d,%d)", m, ar.id.n_ol, ar.id.n_or, ar.id.cpt);
-    const std::string brief = std::to_string(m);
     LabelRequest r;
-    r.sizes = {cv::Size(textWidth(full, font) + 4, 14), cv::Size(textWidth(brief, font) + 4, 14)};
+    r.sizes = {cv::Size(textWidth(full, font) + 4, 14), cv::Size(textWidth(std::to_string(m), font) + 4, 14)};
+    r.centres.reserve(c.size());
     for (const Candidate& x : c) r.centres.push_back(x.at);
     labels.push_back({m, full, {}});
-    shorter.push_back(brief);
     requests.push_back(std::move(r));
   }
-  // Fewest cells first; ties in area order.
-  std::vector<std::size_t> order(labels.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return cells[labels[a].area].size() < cells[labels[b].area].size(); });
-  std::vector<LabelRequest> ordered;
-  for (std::size_t k : order) ordered.push_back(requests[k]);
-  const std::vector<PlacedLabel> placed = placeLabels(ordered, fig.mapRect());
-  for (std::size_t q = 0; q < order.size(); ++q) {
-    AreaLabel& l = labels[order[q]];
-    l.place = placed[q];
-    if (l.place.form == 1) l.text = shorter[order[q]];
+  const std::vector<PlacedLabel> placed = placeLabels(requests, fig.mapRect());
+  for (std::size_t q = 0; q < labels.size(); ++q) {
+    labels[q].place = placed[q];
+    if (placed[q].form == 1) labels[q].text = std::to_string(labels[q].area);  // the short form
   }
+  // Returned in area order, as drawn.
+  std::sort(labels.begin(), labels.end(), [](const AreaLabel& x, const AreaLabel& y) { return x.area < y.area; });
   return labels;
 }
 
