@@ -13,6 +13,6 @@ add_executable(climbcover
   render_cmd.cpp
 )
 target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
-target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud)
+target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(climbcover PRIVATE CLIMBCOVER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -8,7 +8,7 @@
 #include <memory>
 #include <unistd.h>
 
-#include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
@@ -48,7 +48,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   // cloud.pcd lands with the grid assets, as `prepare` writes it: render's
   // 3D views draw the dense cloud from it.
   io::writeAssets(dir / "assets", prepared.assets,
-                  [&](const fs::path& tmp) { writeLabelledCloud(tmp / "cloud.pcd", prepared.cloud); });
+                  [&](const fs::path& tmp) { cloud::writeLabelledCloud(tmp / "cloud.pcd", prepared.cloud); });
 
   struct Row {
     const char* name;

@@ -2,11 +2,14 @@
 // usage (one line on stderr naming the file or option), 1 internal error.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <new>
 
 #include "climbcover/core/error.hpp"
+#include "climbcover/io/plugin.hpp"
 #include "commands.hpp"
 
 namespace climbcover::cli {
@@ -24,10 +27,22 @@ std::string oneLine(std::string s) {
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
 }
+// CLIMBCOVER_MAPS_OUT=FILE: on the way out, copy /proc/self/maps into FILE,
+// so that a test can check which shared libraries a command mapped (no
+// command but the cloud ones may map PCL or VTK; tests/cli/lazy_load_test).
+struct MapsDump {
+  ~MapsDump() {
+    const char* file = std::getenv("CLIMBCOVER_MAPS_OUT");
+    if (!file || !*file) return;
+    std::ifstream in("/proc/self/maps");
+    std::ofstream(file) << in.rdbuf();
+  }
+};
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace climbcover;
+  const MapsDump maps_dump;
   CLI::App app{
       "climbcover: full-coverage inspection paths for climbing robots on aircraft fuselages.\n"
       "Pipeline: inspect (mesh parts and labels) -> prepare (grid assets) -> plan (path).\n"
@@ -59,6 +74,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "climbcover: " << oneLine(e.what()) << "\n";
     return 2;
+  } catch (const io::PluginError& e) {
+    std::cerr << "climbcover: " << oneLine(e.what()) << "\n";
+    return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "climbcover: out of memory (the input is too large for this machine)\n";
     return 1;

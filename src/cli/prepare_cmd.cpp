@@ -3,7 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
@@ -73,7 +73,7 @@ void runPrepare(PrepareOptions& o, const Output& out) {
   const PrepareResult r = prepare(o.input, o.s, [&](const std::string& s) { out.progress(s); });
   out.progress("write: " + o.output);
   // cloud.pcd goes into the same atomic folder as the grid assets.
-  io::writeAssets(o.output, r.assets, [&](const fs::path& dir) { writeLabelledCloud(dir / "cloud.pcd", r.cloud); });
+  io::writeAssets(o.output, r.assets, [&](const fs::path& dir) { cloud::writeLabelledCloud(dir / "cloud.pcd", r.cloud); });
   if (!out.quiet) printSummary(r);
   std::cout << o.output << "\n";
 }
@@ -82,7 +82,7 @@ void runDensify(PrepareOptions& o, const Output& out) {
   applyCommon(o);
   if (isPointCloudFile(o.input)) throw InputError(o.input, "is a point cloud already; densify takes a mesh");
   DenseMesh d = importAndDensify(o.input, o.s, [&](const std::string& s) { out.progress(s); }, nullptr);
-  writeLabelledCloud(o.output, d.cloud);
+  cloud::writeLabelledCloud(o.output, d.cloud);
   out.progress("densify: wrote " + std::to_string(d.cloud.size()) + " labelled points (max edge " +
                std::to_string(d.max_edge) + " m) to " + o.output);
 }

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/plan_folder.hpp"
 #include "climbcover/io/assets_io.hpp"
@@ -109,7 +109,7 @@ void run(const RenderOptions& o, const Output& out) {
   io::AtomicDir::checkReplaceable(o.output, figuresFolderKind());
   std::optional<LabelledCloud> cloud;
   const fs::path cloud_file = assets_dir / "cloud.pcd";
-  if (fs::exists(cloud_file, ec)) cloud = readLabelledCloud(cloud_file, assets->labels);
+  if (fs::exists(cloud_file, ec)) cloud = cloud::readLabelledCloud(cloud_file, assets->labels);
 
   render::RenderInput in;
   in.assets = assets;

@@ -14,7 +14,6 @@
 #include <sstream>
 
 #include "climbcover/core/error.hpp"
-#include "climbcover/io/atomic_dir.hpp"
 
 namespace climbcover {
 namespace fs = std::filesystem;

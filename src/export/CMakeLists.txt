@@ -12,4 +12,4 @@ add_library(climbcover_export STATIC
 )
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE climbcover_track opencv_core opencv_imgproc climbcover_image_codec)

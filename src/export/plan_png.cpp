@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
+#include "climbcover/io/image_codec.hpp"
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <vector>
@@ -190,10 +190,11 @@ std::string planPng(const GridAssets& a, const Plan& p) {
     text(canvas, e.label, {x + 30, y + 11});
   }
 
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", canvas, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
-    throw std::runtime_error("PNG encoding failed");
-  return std::string(bytes.begin(), bytes.end());
+  try {
+    return encodePng(canvas, 6);
+  } catch (const ImageCodecError& e) {
+    throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
+  }
 }
 
 }  // namespace climbcover::io

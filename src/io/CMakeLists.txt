@@ -8,5 +8,15 @@ add_library(climbcover_io STATIC
   label_image.cpp
   sha256.cpp
   summary.cpp
+  plugin.cpp
 )
-target_link_libraries(climbcover_io PUBLIC climbcover_core nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(climbcover_io PUBLIC climbcover_core climbcover_image_codec nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+
+# PNG and float TIFF through libpng and libtiff, not OpenCV's imgcodecs,
+# which maps 139 libraries (GDAL...) at start-up (image_codec.hpp).
+add_library(climbcover_image_codec STATIC image_codec.cpp)
+target_link_libraries(climbcover_image_codec PUBLIC climbcover_core opencv_core PRIVATE PNG::PNG TIFF::TIFF)
+target_link_libraries(climbcover_io PUBLIC ${CMAKE_DL_LIBS})
+# Test executables live in build/tests/...: they find the plugins of their
+# own build here (io/plugin.hpp, pluginSearchPath).
+set_source_files_properties(plugin.cpp PROPERTIES COMPILE_DEFINITIONS CLIMBCOVER_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}")

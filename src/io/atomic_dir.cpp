@@ -85,6 +85,35 @@ void syncPath(const fs::path& p, int flags) {
     ::close(fd);
   }
 }
+
+// Makes everything under `dir` durable before the rename publishes it: after
+// a power loss the target must be the old folder or the new one complete,
+// never new names over empty files (ext4 allocates blocks late, and its
+// rename heuristic covers files replaced by rename, not a folder). Two
+// passes: first start the write-back of every file, then wait for each.
+// One fsync per file as it was written cost one journal commit each, 20-100
+// ms for a plan folder on these VMs; started together, the first wait
+// commits them all (docs/performance.md, "Writes").
+void syncTree(const fs::path& dir) {
+  std::vector<int> fds;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code tec;
+    if (!it->is_regular_file(tec) && !it->is_directory(tec)) continue;
+    const bool is_dir = it->is_directory(tec);
+    const int fd = ::open(it->path().c_str(), O_RDONLY | O_CLOEXEC | (is_dir ? O_DIRECTORY : 0));
+    if (fd < 0) continue;
+    if (!is_dir) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+    fds.push_back(fd);
+  }
+  std::string failed;
+  for (int fd : fds) {
+    if (::fdatasync(fd) != 0 && errno != EINVAL && failed.empty()) failed = std::strerror(errno);
+    ::close(fd);
+  }
+  syncPath(dir, O_RDONLY | O_DIRECTORY);
+  if (!failed.empty()) throw InputError(dir.string(), "write failed: " + failed);
+}
 }  // namespace
 
 namespace {
@@ -158,7 +187,11 @@ void AtomicDir::fill(const std::function<void(const fs::path&)>& write) {
 
 void AtomicDir::commit() {
   std::error_code ec;
-  syncPath(tmp_, O_RDONLY | O_DIRECTORY);
+  try {
+    syncTree(tmp_);
+  } catch (const InputError&) {
+    throw InputError(target_.string(), "write failed: the disk did not accept the new files");
+  }
   fs::path old;
   if (fs::exists(target_, ec)) {
     // One atomic exchange: at every instant the target is either the old
@@ -189,7 +222,8 @@ void AtomicDir::commit() {
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
-void writeFile(const fs::path& file, const std::string& data) {
+namespace {
+void writeFileImpl(const fs::path& file, const std::string& data, bool sync) {
   int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(file.string(), std::string("cannot open for writing: ") + std::strerror(errno));
   const char* p = data.data();
@@ -205,19 +239,29 @@ void writeFile(const fs::path& file, const std::string& data) {
     p += n;
     left -= std::size_t(n);
   }
-  if (::fsync(fd) != 0 && errno != EINVAL) {
-    int e = errno;
-    ::close(fd);
-    throw InputError(file.string(), std::string("write failed: ") + std::strerror(e));
+  // Durable later, all files together: AtomicDir::commit (syncTree) or
+  // writeFileAtomic waits for it; here the write-back only starts.
+  if (sync) {
+    if (::fdatasync(fd) != 0 && errno != EINVAL) {
+      int e = errno;
+      ::close(fd);
+      throw InputError(file.string(), std::string("write failed: ") + std::strerror(e));
+    }
+  } else {
+    ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
   }
   if (::close(fd) != 0) throw InputError(file.string(), std::string("write failed: ") + std::strerror(errno));
 }
+
+}  // namespace
+
+void writeFile(const fs::path& file, const std::string& data) { writeFileImpl(file, data, false); }
 
 void writeFileAtomic(const fs::path& file, const std::string& data) {
   cleanStale(file);
   const fs::path tmp = siblingTemp(file, "tmp");
   try {
-    writeFile(tmp, data);
+    writeFileImpl(tmp, data, true);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

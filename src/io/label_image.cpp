@@ -2,7 +2,6 @@
 #include "climbcover/io/label_image.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -16,6 +15,7 @@
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
+#include "climbcover/io/image_codec.hpp"
 #include "image_probe.hpp"
 
 namespace fs = std::filesystem;
@@ -24,10 +24,11 @@ namespace climbcover::io {
 namespace {
 
 std::string pngBytes(const cv::Mat& m, const char* what) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", m, buf, {cv::IMWRITE_PNG_COMPRESSION, 6}))
-    throw std::runtime_error(std::string("OpenCV cannot encode ") + what);
-  return std::string(buf.begin(), buf.end());
+  try {
+    return encodePng(m, 6);
+  } catch (const ImageCodecError& e) {
+    throw std::runtime_error(std::string("cannot encode ") + what + ": " + e.what());
+  }
 }
 
 std::string rgbText(const Rgb& c) {
@@ -183,8 +184,8 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
   if (bytes.size() > std::size_t(INT_MAX)) throw InputError(source, "is too large (over 2 GB)");
   cv::Mat m;
   try {
-    m = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
+    m = decodePng(bytes);
+  } catch (const ImageCodecError&) {
     m.release();
   }
   if (m.empty() || std::uint32_t(m.cols) != w || std::uint32_t(m.rows) != h)

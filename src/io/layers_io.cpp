@@ -1,24 +1,15 @@
-// The three image layers of the grid assets, encoded with OpenCV in memory.
-//
-// OpenCV facts this file relies on (OpenCV 4.6, checked by tests/io):
-// - A 3-channel float TIFF is written with lossy SGILOG (LogLuv) unless
-//   IMWRITE_TIFF_COMPRESSION is given; LogLuv turns negative normal
-//   components into 0. With the parameter, 4.6 writes float TIFFs
-//   uncompressed whatever value it holds (we ask for LZW, lossless, should
-//   a later version honour it).
-// - It stores 3 channels as RGB, swapping channels 0 and 2 on write and
-//   back on read, so channel 0 as cv::imread returns it is nx.
+// The three image layers of the grid assets, encoded in memory by
+// image_codec (libpng, libtiff), which writes the bytes OpenCV 4.6 wrote:
+// - float TIFFs uncompressed (4.6 ignored IMWRITE_TIFF_COMPRESSION for
+//   floats; without the parameter it picked lossy LogLuv for 3 channels,
+//   which turns negative normal components into 0);
+// - 3 channels stored as RGB, channels 0 and 2 swapped on write and back on
+//   read, so channel 0 of the Mat is nx;
 // - 8-bit Mats are BGR: labels.png is written from a BGR Mat so that the
 //   file holds the label colours as RGB.
-// - imencode/imdecode may throw cv::Exception; every decode failure becomes
-//   an InputError naming the file.
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <unistd.h>
-
+// Decode failures become an InputError naming the file, with libpng's or
+// libtiff's reason; neither library prints anything (image_codec.cpp).
 #include <opencv2/core.hpp>
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <array>
 #include <climits>
@@ -31,114 +22,27 @@
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/assets_io.hpp"
+#include "climbcover/io/image_codec.hpp"
 #include "image_probe.hpp"
 
 namespace climbcover::io {
 namespace {
 
-std::string firstLine(const std::string& s) {
-  const auto nl = s.find_first_of("\r\n");
-  return nl == std::string::npos ? s : s.substr(0, nl);
-}
-
-std::string encode(const char* ext, const cv::Mat& m, const std::vector<int>& params, const char* what) {
-  std::vector<uchar> buf;
+std::string encode(const cv::Mat& m, const char* what) {
   try {
-    if (!cv::imencode(ext, m, buf, params)) throw std::runtime_error(std::string("OpenCV cannot encode ") + what);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(std::string("OpenCV cannot encode ") + what + ": " + firstLine(e.what()));
+    return m.depth() == CV_32F ? encodeFloatTiff(m) : encodePng(m, 6);
+  } catch (const ImageCodecError& e) {
+    throw std::runtime_error(std::string("cannot encode ") + what + ": " + e.what());
   }
-  return std::string(buf.begin(), buf.end());
 }
 
-// While OpenCV decodes, whatever it or its codecs print is captured instead:
-// imdecode writes failures to std::cerr ("imdecode_(''): can't read
-// header: ..."), libpng prints "libpng error: ..." with fprintf, and the CLI
-// promises a single line on stderr. File descriptor 2 is pointed at an
-// in-memory file for the duration; that is process-wide, which is fine
-// because assets are decoded on the main thread while nothing else prints.
-// The captured text supplies the reason in our own message.
-class StderrCapture {
- public:
-  StderrCapture() : level_(cv::utils::logging::getLogLevel()) {
-    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-    std::fflush(stderr);
-    std::cerr.flush();
-    sink_ = ::memfd_create("climbcover-stderr", MFD_CLOEXEC);
-    if (sink_ < 0) sink_ = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    saved_ = sink_ >= 0 ? ::dup(2) : -1;
-    if (saved_ >= 0) ::dup2(sink_, 2);
-  }
-  ~StderrCapture() {
-    restore();
-    if (sink_ >= 0) ::close(sink_);
-  }
-  StderrCapture(const StderrCapture&) = delete;
-  StderrCapture& operator=(const StderrCapture&) = delete;
-
-  // Restores stderr and returns the most telling line that was printed.
-  std::string finish() {
-    restore();
-    std::string text;
-    if (sink_ >= 0 && ::lseek(sink_, 0, SEEK_SET) == 0) {
-      char buf[4096];
-      const ssize_t n = ::read(sink_, buf, sizeof buf);
-      if (n > 0) text.assign(buf, std::size_t(n));
-    }
-    // libpng's own line wins; else OpenCV's text after "error: (-2:...) ".
-    std::string best;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-      std::size_t at = line.find("libpng error: ");
-      if (at != std::string::npos) {
-        best = line.substr(at);
-        break;
-      }
-      if (best.empty() && (at = line.find("error: ")) != std::string::npos) {
-        best = line.substr(at + 7);
-        if (!best.empty() && best[0] == '(' && best.find(") ") != std::string::npos) best = best.substr(best.find(") ") + 2);
-      }
-    }
-    if (best.empty()) best = firstLine(text);
-    for (auto& c : best)
-      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
-    return best.size() > 160 ? best.substr(0, 157) + "..." : best;
-  }
-
- private:
-  void restore() {
-    if (restored_) return;
-    restored_ = true;
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-    cv::utils::logging::setLogLevel(level_);
-  }
-  cv::utils::logging::LogLevel level_;
-  int sink_ = -1, saved_ = -1;
-  bool restored_ = false;
-};
-
-cv::Mat decode(const std::string& bytes, const std::string& source) {
-  if (bytes.size() > std::size_t(INT_MAX)) throw InputError(source, "is too large (over 2 GB)");
-  const cv::Mat buf(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+cv::Mat decode(const std::string& bytes, const std::string& source, bool tiff) {
   cv::Mat m;
-  std::string reason;
-  {
-    StderrCapture capture;
-    try {
-      m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception& e) {
-      m.release();
-      reason = firstLine(e.what());
-    }
-    const std::string printed = capture.finish();
-    if (reason.empty()) reason = printed;
+  try {
+    m = tiff ? decodeFloatTiff(bytes) : decodePng(bytes);
+  } catch (const ImageCodecError& e) {
+    throw InputError(source, std::string("cannot be decoded (corrupt or unsupported image): ") + e.what());
   }
-  if (m.empty())
-    throw InputError(source, "cannot be decoded (corrupt or unsupported image)" + (reason.empty() ? "" : ": " + reason));
   if (!m.isContinuous()) m = m.clone();
   return m;
 }
@@ -166,7 +70,7 @@ cv::Mat decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int cha
                              "with IMWRITE_TIFF_COMPRESSION");
   if (t.bits_per_sample != 32 || t.sample_format != 3)
     throw InputError(source, "holds " + detail::tiffSampleName(t) + " samples, expected 32-bit float");
-  cv::Mat m = decode(bytes, source);
+  cv::Mat m = decode(bytes, source, true);
   if (m.depth() != CV_32F || m.channels() != channels || m.rows != g.i_max || m.cols != g.j_max)
     throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.cols) + "x" +
                                  std::to_string(m.rows) + ", " + std::to_string(m.channels()) + " channels)");
@@ -219,7 +123,7 @@ std::string encodeLabelsPng(const GridAssets& grid) {
     px[k] = cv::Vec3b(l->color[2], l->color[1], l->color[0]);  // BGR Mat -> RGB file
   }
   // Level 6: label images are mostly long runs; higher levels gain little.
-  return encode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 6}, "labels.png");
+  return encode(m, "labels.png");
 }
 
 std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometry& g, const LabelTable& labels,
@@ -232,7 +136,7 @@ std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometr
   if (info.bit_depth != 8)
     throw InputError(source, "is a " + std::to_string(info.bit_depth) + "-bit PNG; expected 8-bit RGB");
   if (info.has_trns) throw InputError(source, "has a transparency (tRNS) chunk; expected plain 8-bit RGB");
-  const cv::Mat m = decode(bytes, source);
+  const cv::Mat m = decode(bytes, source, false);
   if (m.type() != CV_8UC3 || m.rows != g.i_max || m.cols != g.j_max)
     throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.channels()) + " channels)");
 
@@ -265,14 +169,13 @@ std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometr
 std::string encodeRadiusTiff(const GridAssets& grid) {
   checkGeometryForLayers(grid);
   const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC1, const_cast<float*>(grid.radius.data()));
-  return encode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5}, "radius.tiff");
+  return encode(m, "radius.tiff");
 }
 
 std::string encodeNormalsTiff(const GridAssets& grid) {
   checkGeometryForLayers(grid);
   const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC3, const_cast<float*>(grid.normal.data()));
-  // The compression parameter must be present, or OpenCV picks lossy LogLuv.
-  return encode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5}, "normals.tiff");
+  return encode(m, "normals.tiff");
 }
 
 std::vector<float> decodeRadiusTiff(const std::string& bytes, const GridGeometry& g, const std::string& source) {

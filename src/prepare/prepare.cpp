@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/cloud/normals.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/grid/surface_exact.hpp"
@@ -176,7 +176,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     labels = loadRules(s).labels();
     Timer t(&r.timings, "read cloud");
     say(progress, "read: " + input.string());
-    r.cloud = readLabelledCloud(input, labels, s.max_points);
+    r.cloud = cloud::readLabelledCloud(input, labels, s.max_points);
     frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
   }
   if (r.cloud.hasNormals()) {
@@ -186,7 +186,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     say(progress, "normals: PCA over " + std::to_string(s.normal_neighbours) + " neighbours (PCL)");
     NormalSettings ns;
     ns.k_neighbours = s.normal_neighbours;
-    estimateNormals(r.cloud, frame, ns);
+    cloud::estimateNormals(r.cloud, frame, ns);
   }
   UnfoldResult u;
   {

@@ -18,4 +18,4 @@ add_library(climbcover_render STATIC
 )
 target_link_libraries(climbcover_render
   PUBLIC climbcover_plan climbcover_core opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_imgproc climbcover_image_codec)

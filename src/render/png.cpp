@@ -1,19 +1,19 @@
 #include "climbcover/render/png.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include "climbcover/io/image_codec.hpp"
 #include <stdexcept>
 #include <vector>
 
 namespace climbcover::render {
 
 std::string encodePng(const cv::Mat& image) {
-  std::vector<uchar> bytes;
   // Level 6 and the default strategy: zlib is deterministic for fixed
-  // parameters, and OpenCV writes no time or text chunk.
-  if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
-                                           cv::IMWRITE_PNG_STRATEGY_DEFAULT}))
-    throw std::runtime_error("PNG encoding failed");
-  return std::string(bytes.begin(), bytes.end());
+  // parameters, and no time or text chunk is written.
+  try {
+    return io::encodePng(image, 6);
+  } catch (const io::ImageCodecError& e) {
+    throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
+  }
 }
 
 }  // namespace climbcover::render

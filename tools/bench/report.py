@@ -393,6 +393,73 @@ with open(f"{out}/plot-prepare.csv", "w") as f:
         if w:
             f.write(f"prepare end to end,{base * {'x1': 1, 'x4': 4, 'x16': 16, 'x64': 64}[s]:.0f},{w * 1000:.6g}\n")
 
+# ---------------------------------------------------------------- CLI (issue 15)
+CLI_NAMES = [("version", "`climbcover --version`", 20), ("plan", "`plan -q ASSETS -o P`", 60),
+             ("info", "`info ASSETS`", 40), ("labels-export", "`labels export ASSETS -o L.png`", 60),
+             ("labels-import", "`labels import ASSETS L.png`", None), ("track", "`track -q PLAN`", None),
+             ("inspect", "`inspect MESH --rules R`", None), ("render-plan", "`render PLAN -o DIR` (reads cloud.pcd)", None),
+             ("densify", "`densify MESH --rules R -o C.pcd`", None), ("prepare", "`prepare -q MESH --rules R -o A`", None)]
+
+
+def hyper(name):
+    """{'new': result, 'prev': result} of one hyperfine export."""
+    path = f"{out}/cli/{name}.json"
+    if not os.path.exists(path):
+        return {}
+    return {r["command"]: r for r in json.load(open(path))["results"]}
+
+
+def hf(r):
+    ts = [t * 1000 for t in r["times"]]
+    return spread(ts)
+
+
+cli_rows = [(n, what, goal, hyper(n)) for n, what, goal in CLI_NAMES]
+cli_rows = [c for c in cli_rows if c[3]]
+if cli_rows:
+    prev_rev = open(f"{out}/cli/prev-rev.txt").read().strip() if os.path.exists(f"{out}/cli/prev-rev.txt") else "?"
+    P("## Command line, as a user runs it (issue 15)\n")
+    P(f"`hyperfine -N --warmup 2 --runs 10` of each command on the example at paper size (x1), this build "
+      f"(`new`) against the previous release (`{prev_rev}`, built in the same run into `out/bench/prev`), "
+      "each in its own scratch copy of the assets. Wall time in ms, median [min–max] of the 10 runs; "
+      "CPU is user + system, mean. The machine was shared (see Load above): where the wall time is far above "
+      "the CPU time, the process was waiting for a core, and the CPU time is the figure to compare with a "
+      "quiet machine's wall time.\n")
+    P("| command | previous wall | previous CPU | new wall | new CPU | new / previous (wall) | target | met |")
+    P("|---|---|---|---|---|---|---|---|")
+    for n, what, goal, r in cli_rows:
+        if "new" not in r or "prev" not in r:
+            continue
+        a_, b_ = hf(r["prev"]), hf(r["new"])
+        ca = (r["prev"]["user"] + r["prev"]["system"]) * 1000
+        cb = (r["new"]["user"] + r["new"]["system"]) * 1000
+        ratio = med(b_) / med(a_) if med(a_) else None
+        met = "–"
+        if goal:
+            met = "yes" if med(b_) <= goal else ("CPU yes, wall no" if cb <= goal else "**no**")
+        elif ratio is not None:
+            met = "yes" if ratio <= 1.05 else "**no**"
+        P(f"| {what} | {fmt_ms(a_)} | {ca:.1f} | {fmt_ms(b_)} | {cb:.1f} | {ratio:.2f} | "
+          f"{'≤ ' + str(goal) + ' ms' if goal else 'no slower'} | {met} |")
+    P("")
+    # plan --timings of fresh processes against the warm benchmark loop.
+    fresh = {}
+    for v in ["new", "prev"]:
+        runs = [json.load(open(f)) for f in sorted(glob.glob(f"{out}/cli/timings-{v}-*.json"))]
+        fresh[v] = {st: spread([r["timings_ms"][st] for r in runs if st in r.get("timings_ms", {})])
+                    for st in PLAN_STAGES + ["total"]}
+    if any(fresh["new"].values()):
+        P("`plan --timings` in a fresh process (10 runs, `timings_ms` of plan.json) against the warm benchmark "
+          "loop (`bench_plan`, x1, above): the first-call costs. Target: total ≤ 5 ms, each stage within 2× of warm.\n")
+        P("| stage | previous, fresh | new, fresh | warm benchmark | new fresh / warm |")
+        P("|---|---|---|---|---|")
+        for st in PLAN_STAGES + ["total"]:
+            w = total("areas", "x1") if st == "total" else stage("areas", "x1", st)
+            nf, pf = fresh["new"][st], fresh["prev"][st]
+            ratio = f"{med(nf) / med(w):.1f}×" if nf and w else "–"
+            P(f"| {st} | {fmt_ms(pf)} | {fmt_ms(nf)} | {fmt_ms(w)} | {ratio} |")
+        P("")
+
 # ---------------------------------------------------------------- analysis (hand-written, profile based)
 notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "analysis.md")
 if os.path.exists(notes):

@@ -46,7 +46,9 @@ class AtomicDir {
   // the user reads "assets/cloud.pcd: ...", the file they asked for, not a
   // hidden folder that is gone by the time they look.
   void fill(const std::function<void(const std::filesystem::path&)>& write);
-  // Replaces `target` by the temporary folder: one atomic exchange
+  // Waits until every file in path() is on disk (fdatasync, also those not
+  // written by writeFile, such as cloud.pcd), then replaces `target` by the
+  // temporary folder: one atomic exchange
   // (renameat2 RENAME_EXCHANGE) when a target exists, so a kill at any
   // moment leaves the old folder or the new one, complete. Where the
   // filesystem cannot exchange, the old target is moved aside first and
@@ -61,8 +63,10 @@ class AtomicDir {
 // Writes `data` to `file` through a temporary file in the same folder,
 // fsynced and renamed into place. Throws InputError naming `file` on failure.
 void writeFileAtomic(const std::filesystem::path& file, const std::string& data);
-// Writes `data` to `file` (no rename), checking every write. For files inside
-// an AtomicDir. Throws InputError naming `file` on failure (e.g. disk full).
+// Writes `data` to `file` (no rename), checking every write, and starts its
+// write-back; AtomicDir::commit waits for every file of the folder before the
+// rename. For files inside an AtomicDir. Throws InputError naming `file` on
+// failure (e.g. disk full).
 void writeFile(const std::filesystem::path& file, const std::string& data);
 // Reads a whole file; throws InputError naming it when unreadable.
 std::string readFile(const std::filesystem::path& file);

@@ -1,0 +1,104 @@
+// Issue 15: PCL and VTK are mapped only by the commands that touch a point
+// cloud (cloud/cloud_plugin.hpp), and no command maps OpenCV's imgcodecs
+// (with GDAL and 130 more libraries; io/image_codec.hpp). Checked on the
+// real binary: CLIMBCOVER_MAPS_OUT makes it copy /proc/self/maps on exit.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "../support/cli_shell.hpp"
+
+namespace fs = std::filesystem;
+using climbcover::test::ShellResult;
+using climbcover::test::slurp;
+
+namespace {
+
+const std::string kData = std::string(CLIMBCOVER_SOURCE_DIR) + "/data/example/";
+
+class LazyLoad : public ::testing::Test {
+ protected:
+  static fs::path dir() { return fs::temp_directory_path() / ("climbcover_lazy_" + std::to_string(::getpid())); }
+  static std::string assets() { return (dir() / "assets").string(); }
+
+  // Runs `args` and returns what the process had mapped when it ended.
+  static std::string mapsOf(const std::string& args, const std::string& env = "") {
+    const fs::path maps = dir() / "maps";
+    fs::remove(maps);
+    const ShellResult r = climbcover::test::run("--version >/dev/null; " + env + " CLIMBCOVER_MAPS_OUT=" +
+                                                maps.string() + " " + CLIMBCOVER_EXE + " " + args);
+    EXPECT_EQ(r.status, 0) << args << "\n" << r.err;
+    return slurp(maps);
+  }
+
+  // The prepared example at a coarse grid (the cloud command of the suite).
+  static void SetUpTestSuite() {
+    fs::remove_all(dir());
+    fs::create_directories(dir());
+    prepare_maps_ = new std::string(mapsOf("prepare " + kData + "aircraft.obj --rules " + kData +
+                                           "rules.yaml --dtheta-deg 7.2 --dz 0.48 -q -o " + assets()));
+  }
+  static void TearDownTestSuite() {
+    delete prepare_maps_;
+    std::error_code ec;
+    fs::remove_all(dir(), ec);
+  }
+  static std::string* prepare_maps_;
+};
+std::string* LazyLoad::prepare_maps_ = nullptr;
+
+bool maps(const std::string& m, const char* lib) { return m.find(lib) != std::string::npos; }
+
+TEST_F(LazyLoad, CloudCommandsMapPclThroughThePlugin) {
+  // The oracle that the check below can fail: prepare writes cloud.pcd
+  // with PCL, so it maps the plugin, PCL and VTK.
+  ASSERT_FALSE(prepare_maps_->empty());
+  EXPECT_TRUE(maps(*prepare_maps_, "climbcover-cloud.so"));
+  EXPECT_TRUE(maps(*prepare_maps_, "libpcl_io"));
+  EXPECT_TRUE(maps(*prepare_maps_, "libvtk"));
+  const std::string densify = mapsOf("densify " + kData + "aircraft.obj --rules " + kData + "rules.yaml -o " +
+                                     (dir() / "cloud.pcd").string());
+  EXPECT_TRUE(maps(densify, "libpcl_io"));
+}
+
+TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
+  const std::string plan = (dir() / "plan").string();
+  const std::string commands[] = {
+      "--version",
+      "info " + assets(),
+      "plan -q " + assets() + " -o " + plan,
+      "labels export " + assets() + " -o " + (dir() / "labels.png").string(),
+      "track -q " + plan,
+      "labels import " + assets() + " " + (dir() / "labels.png").string(),
+      "inspect " + kData + "aircraft.obj --rules " + kData + "rules.yaml",
+  };
+  for (const std::string& c : commands) {
+    const std::string m = mapsOf(c);
+    ASSERT_FALSE(m.empty()) << c;
+    EXPECT_TRUE(maps(m, "libc.so")) << c;  // the dump is a real maps file
+    for (const char* lib : {"libpcl", "libvtk", "climbcover-cloud.so", "libopencv_imgcodecs", "libgdal"})
+      EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
+  }
+}
+
+TEST_F(LazyLoad, MissingPluginIsOneLineExitOne) {
+  const fs::path empty = dir() / "no-plugins";
+  fs::create_directories(empty);
+  const ShellResult r = climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " +
+                                              CLIMBCOVER_EXE + " densify " + kData + "aircraft.obj --rules " +
+                                              kData + "rules.yaml -o " + (dir() / "c2.pcd").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(climbcover::test::lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("climbcover-cloud.so"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "c2.pcd"));
+  // Commands that need no plugin do not care.
+  EXPECT_EQ(climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " +
+                                  CLIMBCOVER_EXE + " info " + assets())
+                .status,
+            0);
+}
+
+}  // namespace
