@@ -190,8 +190,10 @@ std::string planPng(const GridAssets& a, const Plan& p) {
     text(canvas, e.label, {x + 30, y + 11});
   }
 
+  // Level 3 and the `up` filter: 4-5 times faster than OpenCV's level 6 with
+  // adaptive filters on this 1880 x 998 figure, 20 % larger (100 kB, not 84).
   try {
-    return encodePng(canvas, 6);
+    return encodePng(canvas, 3, PngFilters::up);
   } catch (const ImageCodecError& e) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
   }

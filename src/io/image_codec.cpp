@@ -47,7 +47,8 @@ void pngRead(png_structp png, png_bytep data, png_size_t n) {
 }
 
 // The libpng calls of an encode, after setjmp; false when libpng failed.
-bool pngEncodeRows(png_structp png, png_infop info, const cv::Mat& m, int level, png_bytepp rows) {
+bool pngEncodeRows(png_structp png, png_infop info, const cv::Mat& m, int level, PngFilters filters,
+                   png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   // As OpenCV 4.6's PngEncoder with IMWRITE_PNG_COMPRESSION: the level, the
   // default strategy, libpng's default filters and buffer size; BGR order
@@ -55,6 +56,7 @@ bool pngEncodeRows(png_structp png, png_infop info, const cv::Mat& m, int level,
   png_set_write_fn(png, png_get_error_ptr(png), pngWrite, pngFlush);
   png_set_compression_level(png, level);
   png_set_compression_strategy(png, 0 /* Z_DEFAULT_STRATEGY */);
+  if (filters == PngFilters::up) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   const int ch = m.channels();
   png_set_IHDR(png, info, png_uint_32(m.cols), png_uint_32(m.rows), 8,
                ch == 1 ? PNG_COLOR_TYPE_GRAY : ch == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
@@ -174,7 +176,7 @@ struct TiffHandlers {
 
 }  // namespace
 
-std::string encodePng(const cv::Mat& image, int level) {
+std::string encodePng(const cv::Mat& image, int level, PngFilters filters) {
   if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4) ||
       image.empty())
     throw ImageCodecError("PNG encoding needs an 8-bit image of 1, 3 or 4 channels");
@@ -186,7 +188,7 @@ std::string encodePng(const cv::Mat& image, int level) {
   png_infop info = png_create_info_struct(png);
   std::vector<png_bytep> rows(std::size_t(image.rows));
   for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.ptr<png_byte>(y));
-  const bool ok = info && pngEncodeRows(png, info, image, std::clamp(level, 0, 9), rows.data());
+  const bool ok = info && pngEncodeRows(png, info, image, std::clamp(level, 0, 9), filters, rows.data());
   png_destroy_write_struct(&png, &info);
   if (!ok) throw ImageCodecError(std::string("libpng error: ") + state.message);
   return out;

@@ -7,3 +7,6 @@ climbcover_test(test_io
           label_image_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/labels_cmd.cpp
   LIBS climbcover_io opencv_core opencv_imgcodecs CLI11::CLI11)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+
+# Issue 15: PNG and float TIFF without OpenCV's imgcodecs, checked against it.
+climbcover_test(test_image_codec SOURCES image_codec_test.cpp LIBS climbcover_image_codec opencv_core opencv_imgcodecs)

@@ -6,8 +6,11 @@
 
 namespace climbcover::io {
 
-// Appends `value` with exactly `decimals` digits after the point.
+// Appends `value` with exactly `decimals` digits after the point: the
+// characters of std::to_chars(fixed, decimals), "-0.000" written "0.000".
 void appendFixed(std::string& out, double value, int decimals);
+// The same through std::to_chars alone (the reference of the tests).
+void appendFixedExact(std::string& out, double value, int decimals);
 std::string fixed(double value, int decimals);
 
 }  // namespace climbcover::io

@@ -19,10 +19,16 @@ class ImageCodecError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Row filters: `adaptive` is libpng's default (each row tries all five and
+// keeps the best: what OpenCV used); `up` filters every row against the one
+// above, which on figures of flat colours and lines compresses about as well
+// at a fraction of the time (plan.png, docs/performance.md "Writes").
+enum class PngFilters { adaptive, up };
+
 // 8-bit 1-channel (grey), 3-channel (BGR) or 4-channel (BGRA) image as PNG,
-// zlib level `level`, default strategy: cv::imencode(".png", m, bytes,
-// {IMWRITE_PNG_COMPRESSION, level}).
-std::string encodePng(const cv::Mat& image, int level = 6);
+// zlib level `level`, default strategy. With `adaptive` filters these are
+// the bytes of cv::imencode(".png", m, bytes, {IMWRITE_PNG_COMPRESSION, level}).
+std::string encodePng(const cv::Mat& image, int level = 6, PngFilters filters = PngFilters::adaptive);
 
 // Any PNG as cv::imdecode(IMREAD_UNCHANGED) returns it: grey -> 8UC1 (1, 2
 // and 4-bit grey expanded), grey+alpha and RGBA -> BGRA, RGB -> BGR (BGRA
