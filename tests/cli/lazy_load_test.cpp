@@ -68,7 +68,7 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
   const std::string commands[] = {
       "--version",
       "info " + assets(),
-      "plan -q " + assets() + " -o " + plan,
+      "plan -q --delta-j 1 " + assets() + " -o " + plan,
       "labels export " + assets() + " -o " + (dir() / "labels.png").string(),
       "track -q " + plan,
       "labels import " + assets() + " " + (dir() / "labels.png").string(),
@@ -86,14 +86,15 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
 TEST_F(LazyLoad, MissingPluginIsOneLineExitOne) {
   const fs::path empty = dir() / "no-plugins";
   fs::create_directories(empty);
+  // Reading the cloud prepare wrote: the first thing this command does.
   const ShellResult r = climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " +
-                                              CLIMBCOVER_EXE + " densify " + kData + "aircraft.obj --rules " +
-                                              kData + "rules.yaml -o " + (dir() / "c2.pcd").string());
+                                              CLIMBCOVER_EXE + " prepare -q " + assets() + "/cloud.pcd --rules " +
+                                              kData + "rules.yaml -o " + (dir() / "c2").string());
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(climbcover::test::lines(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("climbcover-cloud.so"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir() / "c2.pcd"));
+  EXPECT_FALSE(fs::exists(dir() / "c2"));
   // Commands that need no plugin do not care.
   EXPECT_EQ(climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " +
                                   CLIMBCOVER_EXE + " info " + assets())
