@@ -130,7 +130,7 @@ int writeSynthetic(const std::string& kind, const fs::path& out, const fs::path&
 
 int main(int argc, char** argv) {
   fs::path data;
-  bool quick = false;
+  bool quick = false, no_10m = false;
   std::string synthetic_kind;
   fs::path synthetic_out;
   std::vector<char*> rest{argv[0]};
@@ -140,6 +140,8 @@ int main(int argc, char** argv) {
       data = argv[++k];
     } else if (a == "--quick") {
       quick = true;
+    } else if (a == "--no-10m") {  // tools/bench/run --cli-only: the example sizes alone
+      no_10m = true;
     } else if (a == "--write-synthetic" && k + 2 < argc) {
       synthetic_kind = argv[++k];
       synthetic_out = argv[++k];
@@ -159,11 +161,11 @@ int main(int argc, char** argv) {
                    data.string().c_str());
       return 2;
     }
-    if (cases.front().name == "x1") {
+    if (cases.front().name == "x1" && !no_10m) {
       cases.push_back({"wide10M", std::make_shared<GridAssets>(bench::resampleWideBody(*cases.front().assets)),
                        quick ? 1 : 5});
     }
-    cases.push_back({"rect10M", std::make_shared<GridAssets>(bench::randomRectangles()), quick ? 1 : 5});
+    if (!no_10m) cases.push_back({"rect10M", std::make_shared<GridAssets>(bench::randomRectangles()), quick ? 1 : 5});
 
     for (const Case& c : cases) {
       const bool big = c.assets->geometry.cells() > 1'000'000;

@@ -419,9 +419,9 @@ cli_rows = [c for c in cli_rows if c[3]]
 if cli_rows:
     prev_rev = open(f"{out}/cli/prev-rev.txt").read().strip() if os.path.exists(f"{out}/cli/prev-rev.txt") else "?"
     P("## Command line, as a user runs it (issue 15)\n")
-    P(f"`hyperfine -N --warmup 2 --runs 10` of each command on the example at paper size (x1), this build "
+    P(f"`hyperfine -N` of each command (10 runs after 2 warm-ups; 3 after 1 for render, densify and prepare) on the example at paper size (x1), this build "
       f"(`new`) against the previous release (`{prev_rev}`, built in the same run into `out/bench/prev`), "
-      "each in its own scratch copy of the assets. Wall time in ms, median [min–max] of the 10 runs; "
+      "each in its own scratch copy of the assets. Wall time in ms, median [min–max] of the runs; "
       "CPU is user + system, mean. The machine was shared (see Load above): where the wall time is far above "
       "the CPU time, the process was waiting for a core, and the CPU time is the figure to compare with a "
       "quiet machine's wall time.\n")
