@@ -1,0 +1,73 @@
+// The sensor line swept over the skin samples (issue 12), counting passes.
+//
+// Sensor model (paper section 3.1): a straight line of `sensor_width`,
+// centred on the robot, in the tangent plane, perpendicular to the direction
+// of travel. Its footprint on the skin is the line projected onto the skin:
+// radially (towards the axis) for the grid's surface, which is the closest
+// point on a surface of revolution; a SkinProjector can project onto
+// something else (the mesh, CGAL, in skin_mesh.hpp). Between two poses the
+// robot moves and turns linearly; the area the line covers is the union of
+// the quadrilaterals between consecutive footprints, built in the skin's
+// (theta, z) parameters from 2 K + 1 projected points of the line (K per
+// half), with turns cut into steps of at most `max_turn_rad` so that turning
+// in place sweeps the right disk sectors.
+//
+// Passes, not time steps: a sample counts one pass each time the line comes
+// over it anew. Hits in one sweep (a run of consecutive scanning motions)
+// separated by no more than `pass_gap` of travel (centre distance plus the
+// line ends' turning) are the same pass; a new sweep (sensor off, then on
+// again) always starts a new pass.
+#pragma once
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "climbcover/coverage/skin_samples.hpp"
+#include "climbcover/plan/waypoint.hpp"  // the struct only: coverage does not link the plan stage
+
+namespace climbcover::coverage {
+
+struct SensorPose {
+  Eigen::Vector3d position{0, 0, 0};  // on the skin, mesh coordinates
+  Eigen::Vector3d normal{0, 0, 1};    // outward unit normal
+  Eigen::Vector3d heading{1, 0, 0};   // direction of travel (projected onto the tangent plane)
+  bool scan = false;                  // the sensor is on from this pose to the next
+};
+
+// The plan's path as poses: at each waypoint the robot arrives with the
+// heading of the leg it came along and turns in place to the next leg's
+// (the paper's controller), so each waypoint gives two poses (one for the
+// first and last). The sensor is on exactly while the robot is on an
+// inspection segment: along a leg between two `inspect` waypoints of the
+// same segment, and turning at a waypoint between two such legs.
+std::vector<SensorPose> posesFromWaypoints(const GridAssets& assets, const std::vector<Waypoint>& waypoints);
+
+// Maps a point near the skin to the skin (the footprint's projection).
+class SkinProjector {
+ public:
+  virtual ~SkinProjector() = default;
+  virtual Eigen::Vector3d project(const Eigen::Vector3d& p) const = 0;
+};
+
+struct SweepSettings {
+  double sensor_width = 0.8;  // m (--sensor-width)
+  bool always_on = false;     // ignore SensorPose::scan: the sensor scans on every motion
+  int points_per_half = 4;    // K above
+  double max_turn_rad = 0.035;  // 2 degrees
+  double pass_gap = 0;          // m; 0: half the sensor width
+  const SkinProjector* projector = nullptr;  // null: radial projection
+};
+
+struct SweepResult {
+  std::vector<std::uint16_t> passes;  // per sample (saturates at 65535)
+  std::size_t sweeps = 0;             // runs of scanning motions
+  double scanning_travel_m = 0;       // centre distance travelled with the sensor on
+};
+
+// Throws InputError naming --sensor-width when the width is not positive or
+// the line is wider than the aircraft (half the largest girth of the skin,
+// where it would reach round to the far side, or the skin's axial length).
+SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& poses, const SweepSettings& settings);
+
+}  // namespace climbcover::coverage

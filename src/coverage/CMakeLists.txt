@@ -1,0 +1,15 @@
+# Coverage: what the sensor scanned on the skin itself, in m^2 (issue 12).
+# Pure computation on plain data, and below the plan stage in the link
+# graph (it needs only core), so that the planner can report the skin
+# coverage it expects. File reading and the mesh (CGAL) are at the edges.
+add_library(climbcover_coverage STATIC
+  skin_samples.cpp
+  sweep.cpp
+  summary.cpp
+)
+target_link_libraries(climbcover_coverage PUBLIC climbcover_core)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(climbcover_coverage PRIVATE OpenMP::OpenMP_CXX)
+else()
+  target_compile_options(climbcover_coverage PRIVATE -Wno-unknown-pragmas)
+endif()

@@ -1,0 +1,234 @@
+#include "climbcover/coverage/sweep.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "climbcover/core/error.hpp"
+#include "climbcover/coverage/summary.hpp"
+#include "coverage_test_util.hpp"
+
+namespace climbcover::coverage {
+namespace {
+using testing::Hatch;
+using testing::poseAt;
+using testing::revolution;
+
+constexpr double kWidth = 0.8;
+constexpr double kTol = 0.005;  // the 0.5 %
+
+using Radius = std::function<double(double)>;
+
+// A pass along theta at axial z, from theta0 to theta1, `steps` legs.
+void arc(std::vector<SensorPose>& out, const GridAssets& a, const Radius& r, double z, double theta0, double theta1,
+         int steps, bool scan = true) {
+  const double dir = theta1 > theta0 ? 1 : -1;
+  for (int k = 0; k <= steps; ++k) {
+    out.push_back(poseAt(a, r, theta0 + (theta1 - theta0) * k / steps, z, dir, 0, scan));
+  }
+  out.back().scan = false;  // the sensor goes off at the segment's end
+}
+
+CoverageSummary run(const GridAssets& a, const std::vector<SensorPose>& poses, double spacing, bool always_on = false,
+                    SweepResult* out = nullptr) {
+  const SkinSamples skin = skinFromGrid(a, {spacing, 1});
+  SweepSettings st;
+  st.sensor_width = kWidth;
+  st.always_on = always_on;
+  SweepResult r = countPasses(skin, poses, st);
+  const CoverageSummary s = summarize(skin, r.passes);
+  if (out) *out = std::move(r);
+  return s;
+}
+
+TEST(SweepCounter, CylinderPassAlongThetaScansWidthTimesArc) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(120, 20, 0.15, r);
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 1.5, -2, 2, 80);
+  const CoverageSummary s = run(a, poses, 0.01);
+  const double exact = kWidth * 1.0 * 4;
+  EXPECT_NEAR(s.scanned_area_m2, exact, kTol * exact);
+  EXPECT_NEAR(s.area_by_passes[1], exact, kTol * exact);
+  EXPECT_EQ(s.area_by_passes[2], 0);
+}
+
+TEST(SweepCounter, CylinderPassAlongTheAxisScansTheProjectedLine) {
+  // The line lies along theta in the tangent plane; projected radially its
+  // half-length on the skin is R atan(w / 2R).
+  const double rad = 1.0;
+  const Radius r = [&](double) { return rad; };
+  const GridAssets a = revolution(120, 20, 0.15, r);
+  std::vector<SensorPose> poses;
+  for (int k = 0; k <= 36; ++k) poses.push_back(poseAt(a, r, 0.5, 0.6 + 1.8 * k / 36, 0, 1, k < 36));
+  const CoverageSummary s = run(a, poses, 0.01);
+  const double exact = 2 * rad * std::atan(kWidth / (2 * rad)) * 1.8;
+  EXPECT_NEAR(s.scanned_area_m2, exact, kTol * exact);
+}
+
+TEST(SweepCounter, BoustrophedonHistogramMatchesTheOverlaps) {
+  // Four passes 0.2 m apart, alternating in direction, joined by connecting
+  // legs with the sensor off: bands [0.6, 1.4], [0.8, 1.6], [1.0, 1.8],
+  // [1.2, 2.0] over an arc of 3 rad at R = 1.
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(120, 20, 0.15, r);
+  std::vector<SensorPose> poses;
+  const double zs[] = {1.0, 1.2, 1.4, 1.6};
+  for (int p = 0; p < 4; ++p) {
+    const bool forward = p % 2 == 0;
+    arc(poses, a, r, zs[p], forward ? -1.5 : 1.5, forward ? 1.5 : -1.5, 60);
+  }
+  const CoverageSummary s = run(a, poses, 0.01);
+  const double arc_len = 3.0;
+  EXPECT_NEAR(s.scanned_area_m2, 1.4 * arc_len, kTol * 1.4 * arc_len);
+  for (int k = 1; k <= 3; ++k) EXPECT_NEAR(s.area_by_passes[std::size_t(k)], 0.4 * arc_len, kTol * 0.4 * arc_len) << k;
+  EXPECT_NEAR(s.area_by_passes[4], 0.2 * arc_len, kTol * 0.2 * arc_len);
+  const double mean = (0.4 * 1 + 0.4 * 2 + 0.4 * 3 + 0.2 * 4) / 1.4;
+  EXPECT_NEAR(s.mean_passes_scanned, mean, kTol * mean);
+}
+
+TEST(SweepCounter, ConePassAroundScansAlongTheGeneratrix) {
+  // Around a cone the line lies along the generatrix, on the skin: the band
+  // is w of slant at mean radius R(z): area = dtheta R(z) w.
+  const Radius r = [](double z) { return 0.5 + 0.4 * z; };
+  const GridAssets a = revolution(96, 16, 0.25, r);
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 2.0, -1, 1, 60);
+  const CoverageSummary s = run(a, poses, 0.01);
+  const double exact = 2 * r(2.0) * kWidth;
+  EXPECT_NEAR(s.scanned_area_m2, exact, kTol * exact);
+  EXPECT_NEAR(s.area_by_passes[1], exact, kTol * exact);
+}
+
+TEST(SweepCounter, HatchUnderThePassIsNotSkin) {
+  const Radius r = [](double) { return 1.0; };
+  const Hatch h{-0.3, 0.3, 1.2, 1.8};
+  const GridAssets a = revolution(120, 20, 0.15, r, &h);
+  std::size_t rows = 0;
+  for (int i = 0; i < a.geometry.i_max; ++i) rows += a.geometry.theta(i) > h.theta0 && a.geometry.theta(i) < h.theta1;
+  const double hatch_area = double(rows) * a.geometry.dtheta * 0.6;  // the hatch cells span z 1.2 .. 1.8
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 1.5, -1.5, 1.5, 60);
+  const CoverageSummary s = run(a, poses, 0.01);
+  const double exact = kWidth * 3.0 - hatch_area;
+  EXPECT_NEAR(s.scanned_area_m2, exact, kTol * exact);
+  EXPECT_NEAR(s.skin_area_m2, 2 * M_PI * 3.0 - hatch_area, 1e-4 * s.skin_area_m2);
+}
+
+TEST(SweepCounter, ConsecutiveStepsOfOneSweepCountOnce) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(60, 10, 0.3, r);
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 1.5, -1, 1, 2000);  // steps of 1 mm, far below the line's width
+  SweepResult res;
+  run(a, poses, 0.02, false, &res);
+  std::uint16_t most = 0;
+  for (auto p : res.passes) most = std::max(most, p);
+  EXPECT_EQ(most, 1);
+  EXPECT_EQ(res.sweeps, 1u);
+}
+
+TEST(SweepCounter, GoingBackOverTheSameStripIsASecondPass) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(60, 10, 0.3, r);
+  std::vector<SensorPose> there, back;
+  arc(there, a, r, 1.5, -1, 1, 40);
+  arc(back, a, r, 1.5, 1, -1, 40);
+  std::vector<SensorPose> poses = there;
+  poses.insert(poses.end(), back.begin(), back.end());
+  // With the sensor always on the two legs are one sweep; the return is a
+  // second pass everywhere but within w / 2 of the turn, where the turning
+  // line joins the two (and the turn adds half a disk beyond the end).
+  SweepResult res;
+  const CoverageSummary on = run(a, poses, 0.02, true, &res);
+  const double exact = kWidth * 2.0;
+  EXPECT_GE(on.area_by_passes[2], kWidth * (2.0 - kWidth / 2) * (1 - kTol));
+  EXPECT_GE(on.scanned_area_m2, exact);
+  EXPECT_EQ(res.sweeps, 1u);
+  const SkinSamples skin = skinFromGrid(a, {0.02, 1});
+  for (std::size_t n = 0; n < skin.size(); ++n)
+    if (std::abs(skin.samples[n].theta) < 0.5 && std::abs(skin.samples[n].axial - 1.5) < 0.35) EXPECT_EQ(res.passes[n], 2) << n;
+  // Sensor on only on the segments: two sweeps, two passes.
+  const CoverageSummary seg = run(a, poses, 0.02);
+  EXPECT_NEAR(seg.area_by_passes[2], exact, kTol * exact);
+  EXPECT_EQ(seg.area_by_passes[1], 0);
+}
+
+TEST(SweepCounter, SensorOffScansNothingAlwaysOnScansEverything) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(120, 20, 0.15, r);
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 1.5, -2, 2, 80, false);
+  EXPECT_EQ(run(a, poses, 0.02).scanned_area_m2, 0);
+  const double exact = kWidth * 4;
+  EXPECT_NEAR(run(a, poses, 0.01, true).scanned_area_m2, exact, kTol * exact);
+}
+
+TEST(SweepCounter, TurningInPlaceSweepsADisk) {
+  // A large radius so that the tangent plane and the skin agree within
+  // 1e-4 over the disk; only a 1 m x 2 m patch is skin, sampled finely.
+  const double rad = 50;
+  const Radius r = [&](double) { return rad; };
+  GridAssets a = revolution(3142, 20, 0.1, r);
+  for (int i = 0; i < a.geometry.i_max; ++i)
+    for (int j = 0; j < a.geometry.j_max; ++j)
+      if (std::abs(a.geometry.theta(i)) > 0.02) a.label[a.geometry.index(i, j)] = label::kHatch;
+  SensorPose p = poseAt(a, r, 0, 1.0, 1, 0, true), q = poseAt(a, r, 0, 1.0, -1, 0, false);
+  q.heading = -p.heading;
+  // 90 degrees and 90 more: half a turn sweeps the whole disk of radius w / 2.
+  SensorPose mid = p;
+  mid.heading = p.normal.cross(p.heading);
+  const CoverageSummary s = run(a, {p, mid, q}, 0.005);
+  const double exact = M_PI * kWidth * kWidth / 4;
+  EXPECT_NEAR(s.scanned_area_m2, exact, kTol * exact);
+  EXPECT_NEAR(s.area_by_passes[1], exact, kTol * exact);
+}
+
+TEST(SweepCounter, PosesFromWaypointsScanOnlyAlongSegments) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(40, 10, 0.2, r);
+  std::vector<Waypoint> w;
+  const auto add = [&](int i, int j, WaypointKind kind, int seg) {
+    Waypoint p;
+    p.cell = {i, j};
+    p.kind = kind;
+    p.segment = seg;
+    p.position = a.point(i, j);
+    p.normal = a.normalAt(i, j);
+    w.push_back(p);
+  };
+  add(0, 2, WaypointKind::inspect, 0);
+  add(1, 2, WaypointKind::inspect, 0);
+  add(2, 2, WaypointKind::inspect, 0);
+  add(2, 3, WaypointKind::connect, 1);
+  add(2, 4, WaypointKind::inspect, 1);  // a one-cell segment
+  add(2, 5, WaypointKind::inspect, 2);
+  const std::vector<SensorPose> poses = posesFromWaypoints(a, w);
+  ASSERT_EQ(poses.size(), 2 * w.size() - 2);
+  // departure 0, arrival 1, departure 1, arrival 2, departure 2, ...
+  const bool expected[] = {true, true, true, false, false, false, false, false, false, false};
+  for (std::size_t n = 0; n < poses.size(); ++n) EXPECT_EQ(poses[n].scan, expected[n]) << n;
+  EXPECT_EQ(poses[0].position, w[0].position);
+  EXPECT_EQ(poses[1].position, w[1].position);
+  EXPECT_GT(poses[4].heading.normalized().dot(a.frame.ez()), 0.99);  // turned towards (2, 3)
+}
+
+TEST(SweepCounter, RefusesWidthsThatCannotScan) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(40, 10, 0.2, r);
+  const SkinSamples skin = skinFromGrid(a, {0.05, 1});
+  for (double bad : {0.0, -0.5, 3.5, 1e9}) {
+    SweepSettings st;
+    st.sensor_width = bad;
+    try {
+      countPasses(skin, {}, st);
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--sensor-width"), std::string::npos) << bad;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace climbcover::coverage
