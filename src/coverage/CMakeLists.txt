@@ -6,6 +6,7 @@ add_library(climbcover_coverage STATIC
   skin_samples.cpp
   sweep.cpp
   summary.cpp
+  patches.cpp
 )
 target_link_libraries(climbcover_coverage PUBLIC climbcover_core)
 if(OpenMP_CXX_FOUND)
