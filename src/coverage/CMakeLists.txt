@@ -7,6 +7,7 @@ add_library(climbcover_coverage STATIC
   sweep.cpp
   summary.cpp
   patches.cpp
+  skin_mesh.cpp
 )
 target_link_libraries(climbcover_coverage PUBLIC climbcover_core)
 if(OpenMP_CXX_FOUND)

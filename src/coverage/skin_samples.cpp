@@ -86,6 +86,28 @@ void sideLengths(const SurfacePoint& p, double& per_rad, double& per_m) {
 
 }  // namespace
 
+SkinSamples::Lattice cellLattice(const GridAssets& assets, std::size_t c, double spacing) {
+  // As many strata as the cell's longest side needs, the sides measured at
+  // the four quarter points (the slope differs on each side of the centre).
+  const GridGeometry& g = assets.geometry;
+  if (!assets.labels.traversable(assets.label[c]) || !std::isfinite(assets.radius[c])) return {};
+  const CellIndex ci = g.cell(c);
+  double len_theta = 0, len_z = 0;
+  for (const double fu : {0.25, 0.75})
+    for (const double fv : {0.25, 0.75}) {
+      const SurfacePoint p =
+          evaluate(assets, stencil(g, g.theta_min + (ci.i + fu) * g.dtheta, g.z_min + (ci.j + fv) * g.dz));
+      double per_rad = 0, per_m = 0;
+      sideLengths(p, per_rad, per_m);
+      len_theta = std::max(len_theta, per_rad * g.dtheta);
+      len_z = std::max(len_z, per_m * g.dz);
+    }
+  const auto strata = [&](double len) {
+    return std::uint16_t(std::clamp(int(std::ceil(len / spacing - 1e-9)), 1, kMaxStrataPerSide));
+  };
+  return {strata(len_theta), strata(len_z)};
+}
+
 double SkinSamples::area() const {
   double a = 0;
   for (const SkinSample& s : samples) a += s.area;
@@ -115,34 +137,14 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
   skin.lattice.assign(g.cells(), {});
   skin.cell_begin.assign(g.cells() + 1, 0);
 
-  // The lattice of each cell: as many strata as its longest side needs, the
-  // sides measured at the four quarter points (the slope differs on each
-  // side of the centre).
   std::size_t total = 0;
-  for (int i = 0; i < g.i_max; ++i)
-    for (int j = 0; j < g.j_max; ++j) {
-      const std::size_t c = g.index(i, j);
-      skin.cell_begin[c] = std::uint32_t(std::min(total, kMaxSamples));
-      if (!assets.labels.traversable(assets.label[c]) || !std::isfinite(assets.radius[c])) continue;
-      double len_theta = 0, len_z = 0;
-      for (const double fu : {0.25, 0.75})
-        for (const double fv : {0.25, 0.75}) {
-          const SurfacePoint p = evaluate(assets, stencil(g, g.theta_min + (i + fu) * g.dtheta, g.z_min + (j + fv) * g.dz));
-          double per_rad = 0, per_m = 0;
-          sideLengths(p, per_rad, per_m);
-          len_theta = std::max(len_theta, per_rad * g.dtheta);
-          len_z = std::max(len_z, per_m * g.dz);
-        }
-      const auto strata = [&](double len) {
-        return std::clamp(int(std::ceil(len / settings.spacing - 1e-9)), 1, kMaxStrataPerSide);
-      };
-      SkinSamples::Lattice& l = skin.lattice[c];
-      l.n_theta = std::uint16_t(strata(len_theta));
-      l.n_axial = std::uint16_t(strata(len_z));
-      total += std::size_t(l.n_theta) * l.n_axial;
-      if (total >= kMaxSamples)
-        throw InputError("--spacing", "gives more than 2^31 skin samples on this grid; use a larger spacing");
-    }
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    skin.cell_begin[c] = std::uint32_t(total);
+    skin.lattice[c] = cellLattice(assets, c, settings.spacing);
+    total += std::size_t(skin.lattice[c].n_theta) * skin.lattice[c].n_axial;
+    if (total >= kMaxSamples)
+      throw InputError("--spacing", "gives more than 2^31 skin samples on this grid; use a larger spacing");
+  }
   skin.cell_begin[g.cells()] = std::uint32_t(total);
   skin.samples.resize(total);
 

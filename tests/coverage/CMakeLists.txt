@@ -3,4 +3,5 @@ climbcover_test(test_coverage
     skin_samples_test.cpp
     sweep_test.cpp
     patches_test.cpp
+    skin_mesh_test.cpp
   LIBS climbcover_coverage)

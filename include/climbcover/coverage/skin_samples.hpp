@@ -84,6 +84,10 @@ struct SkinSamples {
 // positive or would give more than 2^31 samples.
 SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& settings);
 
+// The strata of cell `cell` at `spacing` ({0, 0} when the cell is not
+// traversable skin): what skinFromGrid samples, and the patch lattice.
+SkinSamples::Lattice cellLattice(const GridAssets& assets, std::size_t cell, double spacing);
+
 // R at (theta, z) on the grid's bilinear surface as skinFromGrid uses it,
 // and its partial derivatives (per radian, per metre); NaN outside any cell
 // with a radius.
