@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   cli::addLabels(app, out);
   cli::addTrack(app, out);
   cli::addRender(app, out);
+  cli::addCoverage(app, out);
 
   try {
     app.parse(argc, argv);

@@ -8,8 +8,9 @@ add_library(climbcover_coverage STATIC
   summary.cpp
   patches.cpp
   skin_mesh.cpp
+  coverage_json.cpp
 )
-target_link_libraries(climbcover_coverage PUBLIC climbcover_core)
+target_link_libraries(climbcover_coverage PUBLIC climbcover_core PRIVATE nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(climbcover_coverage PRIVATE OpenMP::OpenMP_CXX)
 else()

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <utility>
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 inline std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
@@ -22,4 +22,4 @@ inline std::pair<double, double> jitter(std::uint64_t seed, std::size_t group, s
   return {double(h >> 32) * scale, double(h & 0xFFFFFFFFull) * scale};
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

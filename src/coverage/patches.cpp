@@ -7,7 +7,7 @@
 #include <queue>
 #include <stdexcept>
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 
 struct UnionFind {
@@ -194,4 +194,4 @@ std::vector<UnscannedPatch> unscannedPatches(const SkinSamples& skin, const std:
   return out;
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

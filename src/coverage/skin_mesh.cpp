@@ -8,7 +8,7 @@
 #include "climbcover/core/error.hpp"
 #include "jitter.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, const MeshSkinSettings& settings,
                          MeshSkinStats* stats) {
@@ -25,17 +25,15 @@ SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, con
   for (std::size_t c = 0; c < g.cells(); ++c) skin.lattice[c] = cellLattice(assets, c, h);
 
   MeshSkinStats st;
-  // Samples per triangle, counted first so that the work can be split.
-  std::vector<std::size_t> first(mesh.faces.size() + 1, 0);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const auto& t = mesh.faces[f];
-    const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const double e = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const std::size_t n = std::size_t(std::max(1.0, std::ceil(e / h - 1e-9)));
-    first[f + 1] = first[f] + n * n;
-    if (first[f + 1] >= (std::size_t(1) << 31))
-      throw InputError("--spacing", "gives more than 2^31 samples on this mesh; use a larger spacing");
-  }
+  // Each triangle is cut by longest-edge bisection until every piece has at
+  // most spacing^2 of area (so between spacing^2 / 2 and spacing^2): one
+  // sample per piece, about area / (0.75 spacing^2) in all, whatever the
+  // triangle's shape (a sliver gets few samples, spread along it).
+  double total_area = 0;
+  for (const auto& t : mesh.faces)
+    total_area += (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm() / 2;
+  if (2 * total_area / (h * h) + double(mesh.faces.size()) >= double(std::size_t(1) << 31))
+    throw InputError("--spacing", "gives more than 2^31 samples on this mesh; use a larger spacing");
   struct Candidate {
     std::uint32_t cell;
     SkinSample s;
@@ -55,22 +53,39 @@ SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, con
     const double area = cross.norm() / 2;
     mesh_area += area;
     if (!(area > 0)) continue;
-    const std::size_t n = std::size_t(std::llround(std::sqrt(double(first[f + 1] - first[f]))));
-    const Eigen::Vector3d u = (b - a) / double(n), v = (c - a) / double(n);
-    const double sub_area = area / double(n * n);
-    Eigen::Vector3d normal = cross.normalized();
+    const Eigen::Vector3d normal = cross.normalized();
     std::size_t k = 0;
-    // Sub-triangles: (p, q) with p + q < n upright, p + q < n - 1 inverted.
-    for (std::size_t p = 0; p < n; ++p)
-      for (std::size_t q = 0; p + q < n; ++q)
-        for (int inverted = 0; inverted < 2; ++inverted) {
-          if (inverted && p + q + 1 >= n) continue;
-          auto [r1, r2] = jitter(settings.sampling.seed, f, k);
-          if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;  // uniform in the triangle
-          const Eigen::Vector3d corner = a + double(p) * u + double(q) * v;
-          const Eigen::Vector3d x = inverted ? Eigen::Vector3d(corner + u + v - r1 * u - r2 * v)
-                                             : Eigen::Vector3d(corner + r1 * u + r2 * v);
-          ++k;
+    struct Piece {
+      Eigen::Vector3d a, b, c;
+      double area;
+    };
+    std::vector<Piece> stack{{a, b, c, area}};
+    while (!stack.empty()) {
+      const Piece pc = stack.back();
+      stack.pop_back();
+      if (pc.area > h * h) {
+        // Split the longest edge at its middle; the two halves keep the order.
+        const double ab = (pc.b - pc.a).squaredNorm(), bc = (pc.c - pc.b).squaredNorm(), ca = (pc.a - pc.c).squaredNorm();
+        if (ab >= bc && ab >= ca) {
+          const Eigen::Vector3d m = (pc.a + pc.b) / 2;
+          stack.push_back({m, pc.b, pc.c, pc.area / 2});
+          stack.push_back({pc.a, m, pc.c, pc.area / 2});
+        } else if (bc >= ca) {
+          const Eigen::Vector3d m = (pc.b + pc.c) / 2;
+          stack.push_back({pc.a, m, pc.c, pc.area / 2});
+          stack.push_back({pc.a, pc.b, m, pc.area / 2});
+        } else {
+          const Eigen::Vector3d m = (pc.c + pc.a) / 2;
+          stack.push_back({pc.a, pc.b, m, pc.area / 2});
+          stack.push_back({m, pc.b, pc.c, pc.area / 2});
+        }
+        continue;
+      }
+      {
+          const double sub_area = pc.area;
+          auto [r1, r2] = jitter(settings.sampling.seed, f, k++);
+          if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;  // uniform in the piece
+          const Eigen::Vector3d x = pc.a + r1 * (pc.b - pc.a) + r2 * (pc.c - pc.a);
           const Cylindrical cyl = assets.frame.toCylindrical(x);
           const int i = g.rowOf(cyl.theta), j = g.colOf(cyl.axial);
           if (j < 0 || j >= g.j_max) {
@@ -96,7 +111,8 @@ SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, con
           cd.s.axial = float(cyl.axial);
           cd.s.area = float(sub_area);
           cd.s.label = assets.label[cell];
-        }
+      }
+    }
   }
   st.mesh_area_m2 = mesh_area;
   st.rejected_label_m2 = off_label;
@@ -114,4 +130,4 @@ SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, con
   return skin;
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

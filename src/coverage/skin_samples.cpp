@@ -8,7 +8,7 @@
 #include "climbcover/core/error.hpp"
 #include "jitter.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -176,4 +176,4 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
   return skin;
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 CoverageSummary summarize(const SkinSamples& skin, const std::vector<std::uint16_t>& passes) {
   if (passes.size() != skin.size()) throw std::invalid_argument("summarize: one pass count per sample expected");
@@ -28,4 +28,4 @@ CoverageSummary summarize(const SkinSamples& skin, const std::vector<std::uint16
   return s;
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -8,7 +8,7 @@
 
 #include "climbcover/core/error.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 
 constexpr double kTwoPi = 2 * M_PI;
@@ -222,4 +222,4 @@ SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& 
   return sweeper.take();
 }
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -15,7 +15,8 @@ add_library(climbcover_render STATIC
   zbuffer.cpp
   view3d_figure.cpp
   figure_set.cpp
+  coverage_figure.cpp
 )
 target_link_libraries(climbcover_render
-  PUBLIC climbcover_plan climbcover_core opencv_core
+  PUBLIC climbcover_plan climbcover_coverage climbcover_core opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs)

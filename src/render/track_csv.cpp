@@ -44,6 +44,12 @@ Track parseTrackCsv(const std::string& text, const std::string& source) {
     s.theta = number(f[1], source, n, 1);
     s.axial = number(f[2], source, n, 2);
     s.position = {number(f[4], source, n, 4), number(f[5], source, n, 5), number(f[6], source, n, 6)};
+    s.orientation = Eigen::Quaterniond(number(f[10], source, n, 10), number(f[7], source, n, 7),
+                                       number(f[8], source, n, 8), number(f[9], source, n, 9));
+    const double w = number(f[11], source, n, 11);
+    if (w < 0 || w != std::floor(w) || w > 1e15)
+      throw InputError(source, "line " + std::to_string(n) + ", field 12: '" + f[11] + "' is not a waypoint index");
+    s.waypoint = long(w);
     t.samples.push_back(s);
   }
   return t;

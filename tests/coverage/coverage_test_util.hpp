@@ -7,7 +7,7 @@
 #include "climbcover/core/grid.hpp"
 #include "climbcover/coverage/sweep.hpp"
 
-namespace climbcover::coverage::testing {
+namespace climbcover::skin::testing {
 
 struct Hatch {
   double theta0 = 0, theta1 = 0, z0 = 0, z1 = 0;  // cells whose centre lies inside are hatch
@@ -46,4 +46,4 @@ inline SensorPose poseAt(const GridAssets& a, const std::function<double(double)
   return p;
 }
 
-}  // namespace climbcover::coverage::testing
+}  // namespace climbcover::skin::testing

@@ -7,7 +7,7 @@
 #include "climbcover/coverage/summary.hpp"
 #include "coverage_test_util.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 using testing::Hatch;
 using testing::poseAt;
@@ -74,4 +74,4 @@ TEST(UnscannedPatches, SeparatePatchesStaySeparate) {
 }
 
 }  // namespace
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -6,7 +6,7 @@
 
 #include "coverage_test_util.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 
 // A prism of `sides` faces round the z axis, radius r, z in [0, len].
@@ -74,4 +74,4 @@ TEST(SkinFromMesh, HatchCellsAreNotSkinAndTheSweepAgreesWithTheGrid) {
 }
 
 }  // namespace
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -8,7 +8,7 @@
 #include "climbcover/core/error.hpp"
 #include "coverage_test_util.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 using testing::Hatch;
 using testing::revolution;
@@ -103,4 +103,4 @@ TEST(SkinSamples, GridSurfaceInterpolatesBetweenCentres) {
 }
 
 }  // namespace
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

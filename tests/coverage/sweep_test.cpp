@@ -9,7 +9,7 @@
 #include "climbcover/coverage/summary.hpp"
 #include "coverage_test_util.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 namespace {
 using testing::Hatch;
 using testing::poseAt;
@@ -231,4 +231,4 @@ TEST(SweepCounter, RefusesWidthsThatCannotScan) {
 }
 
 }  // namespace
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

@@ -16,7 +16,7 @@
 
 #include "climbcover/coverage/skin_samples.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 struct UnscannedPatch {
   double area_m2 = 0;
@@ -34,4 +34,4 @@ struct UnscannedPatch {
 std::vector<UnscannedPatch> unscannedPatches(const SkinSamples& skin, const std::vector<std::uint16_t>& passes,
                                              const GridAssets& assets);
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

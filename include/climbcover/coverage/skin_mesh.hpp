@@ -14,7 +14,7 @@
 #include "climbcover/coverage/skin_samples.hpp"
 #include "climbcover/mesh/labelled_mesh.hpp"  // the plain struct only
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 struct MeshSkinSettings {
   SkinSamplingSettings sampling;
@@ -32,4 +32,4 @@ struct MeshSkinStats {
 SkinSamples skinFromMesh(const LabelledMesh& mesh, const GridAssets& assets, const MeshSkinSettings& settings,
                          MeshSkinStats* stats = nullptr);
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

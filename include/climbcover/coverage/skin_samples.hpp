@@ -11,16 +11,18 @@
 // without bias, with a standard error of about 0.3 spacing^1.5 sqrt(length of
 // the region's border) (docs/coverage.md), far below the grid's resolution.
 //
-// How to call it (cheap, CGAL-free, no files; the planner may call it):
+// How to call it (cheap, CGAL-free, no files; the planner may call it). The
+// namespace is climbcover::skin, since climbcover::coverage() is the
+// planner's grid count (planner.hpp):
 //
 //   #include "climbcover/coverage/skin_samples.hpp"
 //   #include "climbcover/coverage/sweep.hpp"
 //   #include "climbcover/coverage/summary.hpp"
 //   (link climbcover_coverage; it depends on climbcover_core only)
-//   const coverage::SkinSamples skin = coverage::skinFromGrid(assets, {});
-//   const auto poses = coverage::posesFromWaypoints(assets, plan.waypoints);
-//   const coverage::SweepResult r = coverage::countPasses(skin, poses, {sensor_width});
-//   const coverage::CoverageSummary s = coverage::summarize(skin, r.passes);
+//   const skin::SkinSamples skin = skin::skinFromGrid(assets, {});
+//   const auto poses = skin::posesFromWaypoints(assets, plan.waypoints);
+//   const skin::SweepResult r = skin::countPasses(skin, poses, {sensor_width});
+//   const skin::CoverageSummary s = skin::summarize(skin, r.passes);
 //   // s.skin_area_m2, s.scanned_area_m2, s.scanned_share, s.area_by_passes[1..4]
 //
 // The skin from the mesh `prepare` read (skin_mesh.hpp) gives the same
@@ -33,7 +35,7 @@
 
 #include "climbcover/core/grid.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 struct SkinSamplingSettings {
   double spacing = 0.02;  // m: the largest side of a stratum on the skin (--spacing)
@@ -96,4 +98,4 @@ struct SurfacePoint {
 };
 SurfacePoint gridSurface(const GridAssets& assets, double theta, double axial);
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

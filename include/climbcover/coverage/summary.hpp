@@ -7,7 +7,7 @@
 
 #include "climbcover/coverage/skin_samples.hpp"
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 struct CoverageSummary {
   double skin_area_m2 = 0;     // the traversable skin
@@ -23,4 +23,4 @@ struct CoverageSummary {
 // `passes` has one entry per sample (SweepResult::passes).
 CoverageSummary summarize(const SkinSamples& skin, const std::vector<std::uint16_t>& passes);
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin

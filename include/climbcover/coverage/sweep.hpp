@@ -26,7 +26,7 @@
 #include "climbcover/coverage/skin_samples.hpp"
 #include "climbcover/plan/waypoint.hpp"  // the struct only: coverage does not link the plan stage
 
-namespace climbcover::coverage {
+namespace climbcover::skin {
 
 struct SensorPose {
   Eigen::Vector3d position{0, 0, 0};  // on the skin, mesh coordinates
@@ -70,4 +70,4 @@ struct SweepResult {
 // where it would reach round to the far side, or the skin's axial length).
 SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& poses, const SweepSettings& settings);
 
-}  // namespace climbcover::coverage
+}  // namespace climbcover::skin
