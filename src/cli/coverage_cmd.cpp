@@ -29,10 +29,6 @@ namespace {
 
 constexpr const char* kTrackCsv = "track.csv";
 
-const io::FolderKind& coverageFiles() {
-  static const io::FolderKind k{"a coverage folder", {skin::kCoverageJsonFile, "coverage.png", "coverage3d.png"}};
-  return k;
-}
 
 // The mesh grid.json was prepared from, found and checked, or empty when the
 // skin is to come from the grid.
@@ -143,11 +139,16 @@ void printSummary(const skin::CoverageReport& r) {
 
 }  // namespace
 
+const io::FolderKind& coverageFolderKind() {
+  static const io::FolderKind k{"a coverage folder", {skin::kCoverageJsonFile, "coverage.png", "coverage3d.png"}};
+  return k;
+}
+
 CoverageOutcome measureCoverage(const io::PlanFolder& f, const CoverageOptions& o, const Output& out) {
   if (!(o.spacing > 0) || !std::isfinite(o.spacing)) throw InputError("--spacing", "must be a positive length in metres");
   skin::SweepSettings st;
-  st.sensor_width = o.sensor_width > 0 ? o.sensor_width : f.plan.sensor_width;
-  if (o.sensor_width < 0 || !std::isfinite(o.sensor_width))
+  st.sensor_width = std::isnan(o.sensor_width) ? f.plan.sensor_width : o.sensor_width;
+  if (!(st.sensor_width > 0) || !std::isfinite(st.sensor_width))
     throw InputError("--sensor-width", "must be a positive width in metres");
   const std::vector<skin::SensorPose> poses =
       o.track ? trackPoses(f) : skin::posesFromWaypoints(f.assets, f.plan.waypoints);
@@ -190,9 +191,14 @@ CoverageOutcome measureCoverage(const io::PlanFolder& f, const CoverageOptions& 
   return r;
 }
 
-std::vector<std::pair<std::string, std::string>> coverageFigures(const io::PlanFolder& f, const CoverageOutcome& c) {
-  return {{"coverage", render::encodePng(render::coverageFigure(f.assets, c.skin, c.passes, c.report).image)},
-          {"coverage3d", render::encodePng(render::coverage3dFigure(f.assets, c.skin, c.passes, c.report).image)}};
+std::vector<render::RenderedFile> coverageFigures(const io::PlanFolder& f, const CoverageOutcome& c) {
+  std::vector<render::RenderedFile> out;
+  for (const char* name : {"coverage", "coverage3d"}) {
+    const render::Figure fig = std::string(name) == "coverage" ? render::coverageFigure(f.assets, c.skin, c.passes, c.report)
+                                                               : render::coverage3dFigure(f.assets, c.skin, c.passes, c.report);
+    out.push_back({name, render::encodePng(fig.image), fig.image.cols, fig.image.rows});
+  }
+  return out;
 }
 
 CoverageOptions optionsFromCoverageJson(const fs::path& file) {
@@ -232,14 +238,14 @@ void runCoverage(const CoverageCli& o, const Output& out) {
   const fs::path dir = o.output.empty() ? plan_dir : fs::path(o.output);
   std::error_code ec;
   const bool in_plan = fs::weakly_canonical(dir, ec) == fs::weakly_canonical(plan_dir, ec);
-  if (!in_plan) io::AtomicDir::checkReplaceable(dir, coverageFiles());
+  if (!in_plan) io::AtomicDir::checkReplaceable(dir, coverageFolderKind());
   const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
   const CoverageOutcome c = measureCoverage(folder, o.options, out);
   const auto figures = coverageFigures(folder, c);
-  io::AtomicDir folder_out(dir, coverageFiles(), in_plan ? io::Existing::update : io::Existing::replace);
+  io::AtomicDir folder_out(dir, coverageFolderKind(), in_plan ? io::Existing::update : io::Existing::replace);
   folder_out.fill([&](const fs::path& tmp) {
     io::writeFile(tmp / skin::kCoverageJsonFile, c.json);
-    for (const auto& [name, png] : figures) io::writeFile(tmp / (name + ".png"), png);
+    for (const render::RenderedFile& fig : figures) io::writeFile(tmp / (fig.name + ".png"), fig.png);
   });
   folder_out.commit();
   if (!out.quiet) printSummary(c.report);

@@ -13,6 +13,7 @@
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
+#include "coverage_cmd.hpp"
 #include "render_cmd.hpp"
 
 namespace climbcover::cli {
@@ -74,7 +75,18 @@ void runDemo(const DemoOptions& o, const Output& out) {
   figures.cloud = &prepared.cloud;
   figures.plan = &plans[0];
   figures.plan_none = &plans[1];
-  writeFigures(dir / "render", render::renderFigures(figures));
+  // Skin coverage (issue 12) of the plan just written, on the example's mesh:
+  // coverage.json into the plan folder, its figures with the others.
+  const io::PlanFolder plan_folder = io::loadPlanFolder(dir / "plan");
+  const CoverageOutcome skin = measureCoverage(plan_folder, CoverageOptions{}, out);
+  std::vector<render::RenderedFile> rendered = render::renderFigures(figures);
+  for (render::RenderedFile& fig : coverageFigures(plan_folder, skin)) rendered.push_back(std::move(fig));
+  {
+    io::AtomicDir plan_out(dir / "plan", coverageFolderKind(), io::Existing::update);
+    plan_out.fill([&](const fs::path& tmp) { io::writeFile(tmp / skin::kCoverageJsonFile, skin.json); });
+    plan_out.commit();
+  }
+  writeFigures(dir / "render", rendered);
   const GridGeometry& g = prepared.assets.grid.geometry;
   std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments\n", g.i_max,
               g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
@@ -87,6 +99,10 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
+  const skin::CoverageSummary& on = skin.report.sensor_on.summary;
+  std::printf("skin coverage (with sorting, on the mesh): %.2f%% of %.1f m2 scanned, mean passes %.2f (sensor always on: %.2f%%, %.2f)\n",
+              100 * on.scanned_share, on.skin_area_m2, on.mean_passes_scanned,
+              100 * skin.report.always_on.summary.scanned_share, skin.report.always_on.summary.mean_passes_scanned);
   std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }

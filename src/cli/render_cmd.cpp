@@ -1,5 +1,7 @@
 #include "render_cmd.hpp"
 
+#include "coverage_cmd.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -118,7 +120,23 @@ void run(const RenderOptions& o, const Output& out) {
   in.areas_plan = areas_plan ? &*areas_plan : nullptr;
   in.plan_none = none_plan ? &none_plan->plan : nullptr;
   in.track = track ? &*track : nullptr;
-  const std::vector<render::RenderedFile> files = render::renderFigures(in, splitNames(o.only));
+  // coverage.png and coverage3d.png (issue 12) are measured again from a plan
+  // folder holding coverage.json, with the settings it records.
+  const std::vector<std::string> only = splitNames(o.only);
+  std::vector<std::string> rest, coverage_names;
+  for (const std::string& n : only) (n == "coverage" || n == "coverage3d" ? coverage_names : rest).push_back(n);
+  std::vector<render::RenderedFile> files;
+  if (only.empty() || !rest.empty()) files = render::renderFigures(in, rest);
+  const fs::path coverage_file = input / skin::kCoverageJsonFile;
+  const bool has_coverage = main_plan && fs::exists(coverage_file, ec);
+  if (!coverage_names.empty() && !has_coverage)
+    throw InputError("--only " + o.only, "coverage figures need a plan folder holding coverage.json (run `climbcover coverage` first)");
+  if (has_coverage && (only.empty() || !coverage_names.empty())) {
+    const CoverageOutcome c = measureCoverage(*main_plan, optionsFromCoverageJson(coverage_file), out);
+    for (render::RenderedFile& fig : coverageFigures(*main_plan, c))
+      if (only.empty() || std::find(coverage_names.begin(), coverage_names.end(), fig.name) != coverage_names.end())
+        files.push_back(std::move(fig));
+  }
   const std::vector<fs::path> written = writeFigures(o.output, files);
   for (std::size_t n = 0; n < files.size(); ++n)
     std::printf("%s (%d x %d)\n", written[n].string().c_str(), files[n].width, files[n].height);
@@ -130,6 +148,7 @@ const io::FolderKind& figuresFolderKind() {
   static const io::FolderKind kind = [] {
     io::FolderKind k{"a folder of climbcover figures", {}};
     for (const std::string& n : render::figureNames()) k.files.push_back(n + ".png");
+    for (const char* n : {"coverage.png", "coverage3d.png"}) k.files.push_back(n);  // coverage_cmd.cpp
     return k;
   }();
   return kind;

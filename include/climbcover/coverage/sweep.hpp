@@ -53,7 +53,7 @@ class SkinProjector {
 struct SweepSettings {
   double sensor_width = 0.8;  // m (--sensor-width)
   bool always_on = false;     // ignore SensorPose::scan: the sensor scans on every motion
-  int points_per_half = 4;    // K above
+  int points_per_half = 2;    // K above
   double max_turn_rad = 0.035;  // 2 degrees
   double pass_gap = 0;          // m; 0: half the sensor width
   const SkinProjector* projector = nullptr;  // null: radial projection
