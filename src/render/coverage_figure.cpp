@@ -103,7 +103,7 @@ Figure coverage3dFigure(const GridAssets& a, const skin::SkinSamples& skin,
   }
   scene.source = "grid cells, unscanned skin samples in red";
   const auto t = title(report, "Unscanned skin in red");
-  return view3dFigure(scene, labels, a.frame, t[0] + " | " + t[1]);
+  return view3dFigure(scene, labels, a.frame, t[0]);
 }
 
 }  // namespace climbcover::render
