@@ -6,6 +6,8 @@
 // PLAN_DIR (the rest kept) or -o DIR (replaced whole).
 #include "coverage_cmd.hpp"
 
+#include "options.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -232,13 +234,7 @@ struct CoverageCli {
 
 void runCoverage(const CoverageCli& o, const Output& out) {
   const fs::path plan_dir = o.plan_dir;
-  if (!fs::is_directory(plan_dir)) throw InputError(plan_dir.string(), "is not a folder (pass the folder `plan` wrote)");
-  if (!io::isPlanFolder(plan_dir))
-    throw InputError((plan_dir / "plan.json").string(), "not found: " + plan_dir.string() + " is not a plan folder");
-  const fs::path dir = o.output.empty() ? plan_dir : fs::path(o.output);
-  std::error_code ec;
-  const bool in_plan = fs::weakly_canonical(dir, ec) == fs::weakly_canonical(plan_dir, ec);
-  if (!in_plan) io::AtomicDir::checkReplaceable(dir, coverageFolderKind());
+  const auto [dir, in_plan] = planOutput(plan_dir, o.output, coverageFolderKind());
   const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
   const CoverageOutcome c = measureCoverage(folder, o.options, out);
   const auto figures = coverageFigures(folder, c);

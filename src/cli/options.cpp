@@ -1,5 +1,8 @@
 #include "options.hpp"
 
+#include "climbcover/core/error.hpp"
+#include "climbcover/export/plan_folder.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -42,6 +45,19 @@ std::string formatMs(double ms) {
   else
     std::snprintf(buf, sizeof buf, "%.1f ms", ms);
   return buf;
+}
+
+PlanOutput planOutput(const std::filesystem::path& plan_dir, const std::string& output, const io::FolderKind& kind) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(plan_dir)) throw InputError(plan_dir.string(), "is not a folder (pass the folder `plan` wrote)");
+  if (!io::isPlanFolder(plan_dir))
+    throw InputError((plan_dir / "plan.json").string(), "not found: " + plan_dir.string() + " is not a plan folder");
+  PlanOutput p;
+  p.dir = output.empty() ? plan_dir : fs::path(output);
+  std::error_code ec;
+  p.in_plan = fs::weakly_canonical(p.dir, ec) == fs::weakly_canonical(plan_dir, ec);
+  if (!p.in_plan) io::AtomicDir::checkReplaceable(p.dir, kind);
+  return p;
 }
 
 }  // namespace climbcover::cli

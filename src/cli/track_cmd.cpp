@@ -14,6 +14,7 @@
 #include "climbcover/track/simulation.hpp"
 #include "climbcover/track/track_files.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 
 namespace climbcover::cli {
 namespace fs = std::filesystem;
@@ -60,18 +61,12 @@ void runTrack(TrackOptions o, const Output& out) {
     throw InputError("--formula " + o.formula, "must be 'arc' (a true arc length) or 'paper' (as printed)");
   track::checkSettings(o.settings);  // before the plan is read: a typo fails at once
   const fs::path plan_dir = o.plan_dir;
-  if (!fs::is_directory(plan_dir)) throw InputError(plan_dir.string(), "is not a folder (pass the folder `plan` wrote)");
-  if (!io::isPlanFolder(plan_dir))
-    throw InputError((plan_dir / "plan.json").string(), "not found: " + plan_dir.string() + " is not a plan folder");
   // track.csv and track.json land together or not at all: the plan folder
   // is rewritten with the rest of it carried over; a folder of its own
   // (-o) is replaced whole, so it may hold nothing else (checked before the
   // simulation, not after).
-  const fs::path dir = o.output.empty() ? plan_dir : fs::path(o.output);
-  std::error_code ec;
-  const bool in_plan = fs::weakly_canonical(dir, ec) == fs::weakly_canonical(plan_dir, ec);
   const io::FolderKind track_files{"a track folder", {track::kTrackCsvFile, track::kTrackJsonFile}};
-  if (!in_plan) io::AtomicDir::checkReplaceable(dir, track_files);
+  const auto [dir, in_plan] = planOutput(plan_dir, o.output, track_files);
   const io::PlanFolder folder = io::loadPlanFolder(plan_dir, o.assets);
   const track::TrackResult r = track::simulate(folder.assets, folder.plan, o.settings);
   const std::string csv = track::trackCsv(r), json = track::trackJson(r, o.settings);

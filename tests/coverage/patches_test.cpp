@@ -22,12 +22,16 @@ std::vector<SensorPose> ring(const GridAssets& a, double z) {
   return poses;
 }
 
+SweepResult sweepRing(const SkinSamples& skin, const GridAssets& a) {
+  SweepSettings st;
+  st.sensor_width = 0.8;
+  return countPasses(skin, ring(a, 1.2), st);
+}
+
 TEST(UnscannedPatches, TwoRingsLargestFirstAcrossTheSeam) {
   const GridAssets a = revolution(120, 20, 0.15, [](double) { return 1.0; });
   const SkinSamples skin = skinFromGrid(a, {0.02, 1});
-  SweepSettings st;
-  st.sensor_width = 0.8;
-  const SweepResult r = countPasses(skin, ring(a, 1.2), st);
+  const SweepResult r = sweepRing(skin, a);
   const std::vector<UnscannedPatch> p = unscannedPatches(skin, r.passes, a);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_NEAR(p[0].area_m2, 2 * M_PI * 1.4, 0.005 * 2 * M_PI * 1.4);
@@ -46,9 +50,7 @@ TEST(UnscannedPatches, NearestObstacleIsTheHatchBesideThePatch) {
   const Hatch h{-0.3, 0.3, 2.1, 2.7};
   const GridAssets a = revolution(120, 20, 0.15, [](double) { return 1.0; }, &h);
   const SkinSamples skin = skinFromGrid(a, {0.02, 1});
-  SweepSettings st;
-  st.sensor_width = 0.8;
-  const SweepResult r = countPasses(skin, ring(a, 1.2), st);
+  const SweepResult r = sweepRing(skin, a);
   const std::vector<UnscannedPatch> p = unscannedPatches(skin, r.passes, a);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].nearest_obstacle, label::kHatch);
