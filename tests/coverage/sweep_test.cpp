@@ -148,7 +148,9 @@ TEST(SweepCounter, GoingBackOverTheSameStripIsASecondPass) {
   EXPECT_EQ(res.sweeps, 1u);
   const SkinSamples skin = skinFromGrid(a, {0.02, 1});
   for (std::size_t n = 0; n < skin.size(); ++n)
-    if (std::abs(skin.samples[n].theta) < 0.5 && std::abs(skin.samples[n].axial - 1.5) < 0.35) EXPECT_EQ(res.passes[n], 2) << n;
+    if (std::abs(skin.samples[n].theta) < 0.5 && std::abs(skin.samples[n].axial - 1.5) < 0.35) {
+      EXPECT_EQ(res.passes[n], 2) << n;
+    }
   // Sensor on only on the segments: two sweeps, two passes.
   const CoverageSummary seg = run(a, poses, 0.02);
   EXPECT_NEAR(seg.area_by_passes[2], exact, kTol * exact);
