@@ -16,8 +16,9 @@ namespace climbcover::cli {
 namespace {
 
 struct PlanOptions {
-  std::string assets, output, order = "areas", start;
+  std::string assets, output, order = "areas", start, spacing = "sensor";
   double sensor_width = PlannerSettings{}.sensor_width;
+  double overlap = PlannerSettings{}.overlap, clearance = PlannerSettings{}.clearance;
   int delta_j = 0;
   bool delta_j_given = false, strict = false, timings = false;
   std::size_t max_cells = io::AssetLimits{}.max_cells;
@@ -48,24 +49,40 @@ void reportUnreachable(const GridGeometry& g, const Plan& p) {
 
 void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, double write_ms) {
   const PlanStatistics& s = p.stats;
-  char source[64];
-  if (o.delta_j_given)
+  char source[128];
+  if (p.spacing == PlanSpacing::sensor)
+    std::snprintf(source, sizeof source, "spacing sensor: overlap %g m, clearance %g m", p.overlap, p.clearance);
+  else if (o.delta_j_given)
     std::snprintf(source, sizeof source, "from --delta-j");
   else
     std::snprintf(source, sizeof source, "sensor %g m over dz %g m", p.sensor_width, g.dz);
-  std::fprintf(stderr, "plan: %d x %d grid, delta_j %d (%s), order %s\n", g.i_max, g.j_max, p.delta_j, source,
-               std::string(name(p.order)).c_str());
+  if (p.spacing == PlanSpacing::sensor)
+    std::fprintf(stderr, "plan: %d x %d grid, %s, %zu lattice columns, order %s\n", g.i_max, g.j_max, source,
+                 p.lattice.columns.size(), std::string(name(p.order)).c_str());
+  else
+    std::fprintf(stderr, "plan: %d x %d grid, delta_j %d (%s), order %s\n", g.i_max, g.j_max, p.delta_j, source,
+                 std::string(name(p.order)).c_str());
   std::fprintf(stderr, "segments: %zu in %zu areas; start (%d, %d)\n", s.segments, s.areas, p.start.i, p.start.j);
-  std::fprintf(stderr, "path: %.1f m = %.1f m inspecting + %.1f m connecting; %zu inspect + %zu connect waypoints\n",
-               s.path_length_m, s.inspection_length_m, s.connecting_length_m, s.inspection_cells, s.connecting_cells);
+  std::fprintf(stderr,
+               "path: %.1f m = %.1f m inspecting + %.1f m on %zu border passes + %.1f m connecting; %zu inspect + %zu "
+               "border + %zu connect waypoints\n",
+               s.path_length_m, s.inspection_length_m, s.border_length_m, s.border_passes, s.connecting_length_m,
+               s.inspection_cells, s.border_cells, s.connecting_cells);
+  if (p.spacing == PlanSpacing::sensor)
+    std::fprintf(stderr, "expected skin coverage (planner's sensor model): %.2f%% of %zu traversable cells, %.2f scans each\n",
+                 percent(s.model_scanned_cells, s.model_traversable_cells), s.model_traversable_cells,
+                 s.model_mean_multiplicity);
   std::fprintf(stderr, "coverage: %zu of %zu free cells (%.1f%%), %zu of %zu traversable cells (%.1f%%)\n",
                s.coverage.covered_free_cells, s.coverage.free_cells,
                percent(s.coverage.covered_free_cells, s.coverage.free_cells), s.coverage.covered_traversable_cells,
                s.coverage.traversable_cells, percent(s.coverage.covered_traversable_cells, s.coverage.traversable_cells));
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
-  std::fprintf(stderr, "time: grids %s, sampling %s, ordering %s, connecting %s, projection %s, total %s; write %s\n",
+  std::fprintf(stderr,
+               "time: grids %s, sampling %s, ordering %s (border passes %s), connecting %s, projection %s, total %s; "
+               "write %s\n",
                formatMs(t.grids).c_str(), formatMs(t.sampling).c_str(), formatMs(t.ordering).c_str(),
+               formatMs(t.borders).c_str(),
                formatMs(t.connecting).c_str(), formatMs(t.projection).c_str(), formatMs(t.total).c_str(),
                formatMs(write_ms).c_str());
 }
@@ -73,6 +90,13 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
 void runPlan(const PlanOptions& o, const Output& out) {
   PlannerSettings s;
   s.sensor_width = o.sensor_width;
+  const auto spacing = parsePlanSpacing(o.spacing);
+  if (!spacing)
+    throw InputError("--spacing " + o.spacing,
+                     "must be 'sensor' (footprints meet with --overlap) or 'paper' (the paper's delta_j)");
+  s.spacing = *spacing;
+  s.overlap = o.overlap;
+  s.clearance = o.clearance;
   if (o.delta_j_given) s.delta_j = o.delta_j;
   const auto order = parsePlanOrder(o.order);
   if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1) or 'none' (sampling order)");
@@ -121,9 +145,20 @@ void addPlan(CLI::App& app, Output& out) {
   sub->add_option("--sensor-width", o->sensor_width,
                   "Width the sensor scans on the surface, in metres: delta_j = floor(width / (2 dz))")
       ->capture_default_str();
+  sub->add_option("--spacing", o->spacing,
+                  "sensor: neighbouring footprints meet with --overlap on the skin, --clearance from obstacles, "
+                  "border passes; paper: delta_j columns apart and delta_j from obstacles (the paper's, for "
+                  "replication)")
+      ->capture_default_str();
+  sub->add_option("--overlap", o->overlap,
+                  "Spacing sensor: metres by which neighbouring sensor footprints overlap (absorbs tracking error)")
+      ->capture_default_str();
+  sub->add_option("--clearance", o->clearance,
+                  "Spacing sensor: metres on the skin from the robot's centre to any obstacle (half-width + margin)")
+      ->capture_default_str();
   CLI::Option* dj = sub->add_option("--delta-j", o->delta_j,
-                                    "Segment spacing and obstacle margin in cells (overrides --sensor-width; "
-                                    "smaller than the sensor's leaves room for tracking errors)");
+                                    "Spacing paper: segment spacing and obstacle margin in cells (overrides "
+                                    "--sensor-width; smaller than the sensor's leaves room for tracking errors)");
   sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); none: in sampling order")
       ->capture_default_str();
   sub->add_option("--start", o->start,

@@ -12,8 +12,13 @@ void appendColour(std::string& out, const Rgb& c) {
   }
 }
 
-bool inspectionStep(const Waypoint& a, const Waypoint& b) {
-  return a.kind == WaypointKind::inspect && b.kind == WaypointKind::inspect && a.segment == b.segment;
+const Rgb& colourOf(WaypointKind k) {
+  return k == WaypointKind::inspect ? kInspectColour : k == WaypointKind::border ? kBorderColour : kConnectColour;
+}
+
+// A step along one scanning run takes its colour; any other step is connecting.
+const Rgb& stepColour(const Waypoint& a, const Waypoint& b) {
+  return a.kind == b.kind && a.segment == b.segment ? colourOf(a.kind) : kConnectColour;
 }
 
 }  // namespace
@@ -25,7 +30,7 @@ std::string pathPly(const Plan& plan) {
   out.reserve(512 + w.size() * 90 + edges * 24);
   out += "ply\nformat ascii 1.0\n";
   out += "comment climbcover plan version 1: the inspection path, one vertex per waypoint in travel order\n";
-  out += "comment red: inspection segments, brown: connecting segments\n";
+  out += "comment red: inspection segments, violet: border passes, brown: connecting segments\n";
   out += "element vertex " + std::to_string(w.size()) + "\n";
   for (const char* p : {"x", "y", "z", "nx", "ny", "nz"}) out += std::string("property float ") + p + "\n";
   out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
@@ -39,14 +44,14 @@ std::string pathPly(const Plan& plan) {
       if (k) out += ' ';
       appendFixed(out, v[k], 6);
     }
-    appendColour(out, p.kind == WaypointKind::inspect ? kInspectColour : kConnectColour);
+    appendColour(out, colourOf(p.kind));
     out += '\n';
   }
   for (std::size_t n = 0; n < edges; ++n) {
     out += std::to_string(n);
     out += ' ';
     out += std::to_string(n + 1);
-    appendColour(out, inspectionStep(w[n], w[n + 1]) ? kInspectColour : kConnectColour);
+    appendColour(out, stepColour(w[n], w[n + 1]));
     out += '\n';
   }
   return out;

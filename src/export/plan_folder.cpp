@@ -84,7 +84,17 @@ PlanFolder loadPlanFolder(const fs::path& plan_dir, const fs::path& assets_overr
   const auto order = parsePlanOrder(order_text);
   if (!order) throw InputError(json_file.string(), "unknown \"order\" '" + order_text + "'");
   f.settings.order = *order;
-  f.settings.delta_j = field<int>(j, "delta_j", json_file);
+  // Plans written before --spacing existed used the paper's.
+  const std::string spacing_text = j.contains("spacing") ? field<std::string>(j, "spacing", json_file) : "paper";
+  const auto spacing = parsePlanSpacing(spacing_text);
+  if (!spacing) throw InputError(json_file.string(), "unknown \"spacing\" '" + spacing_text + "'");
+  f.settings.spacing = *spacing;
+  if (*spacing == PlanSpacing::paper) {
+    f.settings.delta_j = field<int>(j, "delta_j", json_file);
+  } else {
+    f.settings.overlap = field<double>(j, "overlap", json_file);
+    f.settings.clearance = field<double>(j, "clearance", json_file);
+  }
   f.settings.sensor_width = field<double>(j, "sensor_width", json_file);
   const nlohmann::json start = field<nlohmann::json>(j, "start", json_file);
   if (!start.is_object()) throw InputError(json_file.string(), "\"start\" has the wrong type");

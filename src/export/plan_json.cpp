@@ -12,6 +12,11 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
   j["order"] = std::string(name(p.order));
   j["delta_j"] = p.delta_j;
   j["sensor_width"] = p.sensor_width;
+  j["spacing"] = std::string(name(p.spacing));
+  if (p.spacing == PlanSpacing::sensor) {
+    j["overlap"] = p.overlap;
+    j["clearance"] = p.clearance;
+  }
   j["start"] = {{"i", p.start.i}, {"j", p.start.j}};
   j["areas"] = s.areas;
   j["segments"] = s.segments;
@@ -20,10 +25,23 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
   j["inspection_length_m"] = s.inspection_length_m;
   j["connecting_length_m"] = s.connecting_length_m;
   j["path_length_m"] = s.path_length_m;
+  if (p.spacing == PlanSpacing::sensor) {
+    j["border_passes"] = s.border_passes;
+    j["border_cells"] = s.border_cells;
+    j["border_length_m"] = s.border_length_m;
+    j["lattice_columns"] = p.lattice.columns.size();
+  }
   j["coverage"] = {{"free_cells", s.coverage.free_cells},
                    {"covered_free_cells", s.coverage.covered_free_cells},
                    {"traversable_cells", s.coverage.traversable_cells},
                    {"covered_traversable_cells", s.coverage.covered_traversable_cells}};
+  if (p.spacing == PlanSpacing::sensor)
+    j["expected_skin_coverage"] = {
+        {"model", "planner"},
+        {"traversable_cells", s.model_traversable_cells},
+        {"scanned_cells", s.model_scanned_cells},
+        {"scanned_share", s.model_traversable_cells ? double(s.model_scanned_cells) / double(s.model_traversable_cells) : 1.0},
+        {"mean_multiplicity", s.model_mean_multiplicity}};
   j["unreachable_cells"] = s.unreachable_cells;
   nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();
   for (int k : p.unreachable) {
@@ -41,7 +59,8 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
   if (options.timings) {
     const PlanTimings& t = p.timings;
     j["timings_ms"] = {{"grids", t.grids},           {"sampling", t.sampling},     {"ordering", t.ordering},
-                       {"connecting", t.connecting}, {"projection", t.projection}, {"total", t.total}};
+                       {"connecting", t.connecting}, {"projection", t.projection}, {"borders", t.borders},
+                       {"total", t.total}};
   }
   return j;
 }

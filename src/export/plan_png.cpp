@@ -81,8 +81,15 @@ int textWidth(const std::string& s) {
 
 std::vector<std::string> title(const Plan& p) {
   char a[160], b[160];
-  std::snprintf(a, sizeof(a), "climbcover plan: order %s, delta_j %d, %zu segments in %zu areas",
-                std::string(name(p.order)).c_str(), p.delta_j, p.stats.segments, p.stats.areas);
+  if (p.spacing == PlanSpacing::paper)
+    std::snprintf(a, sizeof(a), "climbcover plan: order %s, spacing paper (delta_j %d), %zu segments in %zu areas",
+                  std::string(name(p.order)).c_str(), p.delta_j, p.stats.segments, p.stats.areas);
+  else
+    std::snprintf(a, sizeof(a),
+                  "climbcover plan: order %s, spacing sensor (overlap %.2f m, clearance %.2f m), %zu segments in %zu "
+                  "areas, %zu border passes",
+                  std::string(name(p.order)).c_str(), p.overlap, p.clearance, p.stats.segments, p.stats.areas,
+                  p.stats.border_passes);
   std::snprintf(b, sizeof(b), "path %.1f m (connecting %.1f m); %zu of %zu free cells covered", p.stats.path_length_m,
                 p.stats.connecting_length_m, p.stats.coverage.covered_free_cells, p.stats.coverage.free_cells);
   return {a, b, "rows: theta (-180 deg at the top, +180 at the bottom); columns: axis z, nose on the left"};
@@ -109,9 +116,13 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   };
   std::vector<Entry> legend = {{bgr(kInspectColour), "inspection segment p_k", 1},
                                {bgr(kConnectColour), "connecting segment d_k1,k2", 1},
+                               {bgr(kBorderColour), "border pass", 1},
                                {kStart, "start", 3},
                                {kSeam, "seam (theta = -180 = +180 deg)", 2},
-                               {cv::Scalar(235, 235, 235), "traversable, within delta_j of an obstacle", 0}};
+                               {cv::Scalar(235, 235, 235),
+                                p.spacing == PlanSpacing::paper ? "traversable, within delta_j of an obstacle"
+                                                                : "traversable, within the clearance of an obstacle",
+                                0}};
   if (!p.unreachable.empty())
     legend.push_back({kUnreachable, "unreachable segment (" + std::to_string(p.unreachable.size()) + ")", 1});
   std::vector<std::size_t> count(256, 0);
@@ -159,6 +170,11 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   for (int k : p.sequence) {
     const InspectionSegment& s = p.segments[std::size_t(k)];
     cv::line(canvas, m.centre(s.begin()), m.centre(s.end()), bgr(kInspectColour), thick, cv::LINE_8);
+  }
+  for (const BorderPass& b : p.borders) {
+    for (std::size_t n = 1; n < b.cells.size(); ++n)
+      cv::line(canvas, m.centre(b.cells[n - 1]), m.centre(b.cells[n]), bgr(kBorderColour), thick, cv::LINE_8);
+    if (b.cells.size() == 1) cv::circle(canvas, m.centre(b.cells[0]), thick, bgr(kBorderColour), cv::FILLED, cv::LINE_8);
   }
   cv::circle(canvas, m.centre(p.start), std::max(4, int(2 * m.scale)), kStart, 2, cv::LINE_8);
 

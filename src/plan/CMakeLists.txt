@@ -7,6 +7,11 @@ add_library(climbcover_plan STATIC
   connecting_segment.cpp
   waypoint.cpp
   planner.cpp
+  clearance.cpp
+  spacing.cpp
+  sensor_footprint.cpp
+  border_pass.cpp
+  sensor_stages.cpp
   large_buffer.cpp
 )
 find_package(Threads REQUIRED)

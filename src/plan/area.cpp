@@ -1,5 +1,6 @@
 #include "climbcover/plan/area.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -39,7 +40,13 @@ std::pair<int, int> obstaclePair(const InspectionSegment& s, const Traversabilit
 }
 
 AreaDecomposition decomposeAreas(const std::vector<InspectionSegment>& segments, const Traversability& t) {
-  const int dj = t.delta_j;
+  std::vector<int> previous(std::size_t(std::max(0, t.geometry.j_max)));
+  for (std::size_t j = 0; j < previous.size(); ++j) previous[j] = int(j) - t.delta_j;
+  return decomposeAreas(segments, t, previous);
+}
+
+AreaDecomposition decomposeAreas(const std::vector<InspectionSegment>& segments, const Traversability& t,
+                                 const std::vector<int>& previous) {
   AreaDecomposition d;
   d.area_of.assign(segments.size(), -1);
   d.reversed.assign(segments.size(), 0);
@@ -54,14 +61,15 @@ AreaDecomposition decomposeAreas(const std::vector<InspectionSegment>& segments,
     PairAreas& p = pairs[pairKey(n_ol, n_or)];
 
     // Drop the areas that fell more than delta_j behind: they are closed.
+    const int before = previous[std::size_t(s.j)];
     std::size_t kept = 0;
     for (int m : p.open)
-      if (d.areas[std::size_t(m)].last_j >= s.j - dj) p.open[kept++] = m;
+      if (d.areas[std::size_t(m)].last_j >= before) p.open[kept++] = m;
     p.open.resize(kept);
 
     int m = -1;
     for (int candidate : p.open) {
-      if (d.areas[std::size_t(candidate)].last_j == s.j - dj) {
+      if (d.areas[std::size_t(candidate)].last_j == before) {
         m = candidate;
         break;
       }

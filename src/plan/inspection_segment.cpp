@@ -88,10 +88,39 @@ std::vector<InspectionSegment> sampleSegments(const Traversability& t) {
     }
   }
 
+  sortSegments(out);
+  return out;
+}
+
+void sortSegments(std::vector<InspectionSegment>& out) {
   std::sort(out.begin(), out.end(), [](const InspectionSegment& x, const InspectionSegment& y) {
     return x.j != y.j ? x.j < y.j : x.i_first < y.i_first;
   });
+}
+
+std::vector<InspectionSegment> latticeSegments(const Traversability& t, const std::vector<int>& columns) {
+  const GridGeometry& g = t.geometry;
+  std::vector<InspectionSegment> out;
+  for (int j : columns) {
+    int i = 0;
+    while (i < g.i_max) {
+      if (!t.isFree(i, j)) {
+        ++i;
+        continue;
+      }
+      const int first = i;
+      while (i < g.i_max && t.isFree(i, j)) ++i;
+      out.push_back({j, first, i - 1, false, false});
+    }
+  }
   return out;
+}
+
+InspectionSegment segmentThrough(const Traversability& t, CellIndex c) {
+  int a = c.i, b = c.i;
+  while (a > 0 && t.isFree(a - 1, c.j)) --a;
+  while (b + 1 < t.geometry.i_max && t.isFree(b + 1, c.j)) ++b;
+  return {c.j, a, b, false, true};
 }
 
 }  // namespace climbcover

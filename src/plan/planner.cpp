@@ -11,6 +11,7 @@
 
 #include "climbcover/core/error.hpp"
 #include "large_buffer.hpp"
+#include "sensor_stages.hpp"
 
 namespace climbcover {
 namespace {
@@ -33,24 +34,32 @@ void checkGeometry(const GridGeometry& g) {
   if (!(g.dtheta > 0) || !std::isfinite(g.dtheta)) throw InputError("assets", "dtheta must be positive");
 }
 
-// The connecting segments d_{k1,k2} along p.sequence. Their ends are fixed
-// by the travel order (the start, then each segment's end to the next one's
+CellIndex runBegin(const Plan& p, RunRef r) {
+  return r.border ? p.borders[std::size_t(r.index)].begin() : p.segments[std::size_t(r.index)].begin();
+}
+CellIndex runEnd(const Plan& p, RunRef r) {
+  return r.border ? p.borders[std::size_t(r.index)].end() : p.segments[std::size_t(r.index)].end();
+}
+int runId(const Plan& p, RunRef r) { return r.border ? int(p.segments.size()) + r.index : r.index; }
+
+// The connecting segments d_{k1,k2} along p.route. Their ends are fixed
+// by the travel order (the start, then each run's end to the next one's
 // beginning), so the searches are independent: threads take the next
 // unplanned connection from a shared counter, each with its own planner.
 void connectAll(Plan& p, unsigned threads) {
   const GridGeometry& g = p.grids.geometry;
-  p.connections.assign(p.sequence.size(), {});
+  p.connections.assign(p.route.size(), {});
   CellIndex here = p.start;
   int previous = -1;
-  for (std::size_t n = 0; n < p.sequence.size(); ++n) {
-    const int k = p.sequence[n];
+  for (std::size_t n = 0; n < p.route.size(); ++n) {
+    const RunRef r = p.route[n];
     ConnectingSegment& c = p.connections[n];
     c.from_segment = previous;
-    c.to_segment = k;
+    c.to_segment = runId(p, r);
     c.from = here;
-    c.to = p.segments[std::size_t(k)].begin();
-    here = p.segments[std::size_t(k)].end();
-    previous = k;
+    c.to = runBegin(p, r);
+    here = runEnd(p, r);
+    previous = c.to_segment;
   }
   constexpr std::size_t kParallelCells = 1'000'000;
   if (threads == 0) threads = g.cells() >= kParallelCells ? 2 : 1;
@@ -102,8 +111,35 @@ std::optional<PlanOrder> parsePlanOrder(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view name(PlanSpacing spacing) {
+  switch (spacing) {
+    case PlanSpacing::sensor:
+      return "sensor";
+    case PlanSpacing::paper:
+      return "paper";
+  }
+  return "unknown";
+}
+
+std::optional<PlanSpacing> parsePlanSpacing(std::string_view text) {
+  for (PlanSpacing s : {PlanSpacing::sensor, PlanSpacing::paper})
+    if (text == name(s)) return s;
+  return std::nullopt;
+}
+
 int resolveDeltaJ(const PlannerSettings& s, const GridGeometry& g) {
   checkGeometry(g);
+  if (s.spacing == PlanSpacing::sensor) {
+    if (s.delta_j) throw InputError("--delta-j", "sets the paper's spacing; it needs --spacing paper");
+    if (!(s.sensor_width > 0) || !std::isfinite(s.sensor_width))
+      throw InputError("--sensor-width " + number(s.sensor_width), "the sensor width must be a positive length in metres");
+    if (!(s.overlap >= 0) || !(s.overlap < s.sensor_width))
+      throw InputError("--overlap " + number(s.overlap),
+                       "must be at least 0 and less than the sensor width (" + number(s.sensor_width) + " m)");
+    if (!(s.clearance >= 0) || !std::isfinite(s.clearance))
+      throw InputError("--clearance " + number(s.clearance), "must be a distance in metres, 0 or more");
+    return int(std::min(double(g.j_max), std::floor(s.sensor_width / (2.0 * g.dz))));
+  }
   int dj = 0;
   std::string option;
   if (s.delta_j) {
@@ -134,7 +170,7 @@ CoverageCounts coverage(const Traversability& t, const std::vector<Waypoint>& wa
   std::vector<std::uint8_t> inspected;
   detail::assignLarge(inspected, g.cells(), std::uint8_t(0));
   for (const Waypoint& w : waypoints)
-    if (w.kind == WaypointKind::inspect) inspected[g.index(w.cell)] = 1;
+    if (scans(w.kind)) inspected[g.index(w.cell)] = 1;
   CoverageCounts c;
   std::vector<int> previous(std::size_t(g.j_max));
   for (int i = 0; i < g.i_max; ++i) {
@@ -169,34 +205,62 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   Plan p;
   p.order = settings.order;
   p.sensor_width = settings.sensor_width;
+  p.spacing = settings.spacing;
+  p.overlap = settings.overlap;
+  p.clearance = settings.clearance;
   p.delta_j = resolveDeltaJ(settings, g);
+  const bool paper = p.spacing == PlanSpacing::paper;
   if (settings.start && !g.inside(settings.start->i, settings.start->j))
     throw InputError("--start " + cellText(*settings.start),
                      "outside the grid (i in 0.." + std::to_string(g.i_max - 1) + ", j in 0.." +
                          std::to_string(g.j_max - 1) + ")");
 
   auto t0 = Clock::now();
-  p.grids = computeTraversability(assets, p.delta_j);
+  if (paper) {
+    p.grids = computeTraversability(assets, p.delta_j);
+    p.lattice = paperLattice(g, p.delta_j);
+  } else {
+    detail::sensorGrids(assets, p);
+  }
   p.timings.grids = msSince(t0);
+  const std::string margin = paper ? "delta_j = " + std::to_string(p.delta_j) + " cells"
+                                   : "--clearance " + number(p.clearance) + " m";
   if (p.grids.regions == 0)
-    throw InputError("assets", "no free cell: every cell is non-traversable or within delta_j = " +
-                                   std::to_string(p.delta_j) + " cells of an obstacle (try a smaller --sensor-width)");
+    throw InputError("assets", "no free cell: every cell is non-traversable or within " + margin +
+                                   " of an obstacle (try a smaller " +
+                                   (paper ? std::string("--sensor-width") : std::string("--clearance")) + ")");
   if (settings.start && !p.grids.isFree(*settings.start)) {
     const CellIndex c = *settings.start;
     const LabelId l = assets.label[g.index(c)];
     throw InputError("--start " + cellText(c),
                      assets.labels.traversable(l)
-                         ? "the cell is within delta_j = " + std::to_string(p.delta_j) +
-                               " cells of an obstacle, where the sensor would overhang it"
+                         ? "the cell is within " + margin + " of an obstacle, " +
+                               (paper ? "where the sensor would overhang it" : "closer than the robot may go")
                          : "the cell is '" + assets.labels.name(l) + "', which is not traversable");
+  }
+  // Reachability by region: the start's region, or the largest one's first
+  // segment in travel order.
+  if (settings.start) {
+    p.start = *settings.start;
+    p.start_region = p.grids.regionAt(p.start);
+  } else {
+    p.start_region = p.grids.largestRegion();
   }
 
   t0 = Clock::now();
-  p.segments = sampleSegments(p.grids);
+  std::optional<SensorFootprint> footprint;
+  if (paper) {
+    p.segments = sampleSegments(p.grids);
+  } else {
+    footprint.emplace(assets, p.sensor_width);
+    const auto tb = Clock::now();
+    detail::sensorSampling(assets, p, *footprint);
+    p.timings.borders += msSince(tb);
+  }
   p.timings.sampling = msSince(t0);
 
   t0 = Clock::now();
-  p.areas = decomposeAreas(p.segments, p.grids);
+  p.areas = paper ? decomposeAreas(p.segments, p.grids) : decomposeAreas(p.segments, p.grids, p.lattice.previous);
   std::vector<int> order;
   if (p.order == PlanOrder::areas) {
     order = p.areas.order();
@@ -205,20 +269,18 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
     order.resize(p.segments.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);
   }
-  // Reachability by region: the start's region, or the largest one's first
-  // segment in travel order.
   const auto regionOf = [&](int k) { return p.grids.regionAt(p.segments[std::size_t(k)].begin()); };
-  if (settings.start) {
-    p.start = *settings.start;
-    p.start_region = p.grids.regionAt(p.start);
-  } else {
-    p.start_region = p.grids.largestRegion();
-  }
   for (int k : order)
     if (regionOf(k) == p.start_region) p.sequence.push_back(k);
   if (p.sequence.empty())  // every region holds a segment by the sampling rule
     throw std::logic_error("plan: the start's region has no inspection segment");
   if (!settings.start) p.start = p.segments[std::size_t(p.sequence.front())].begin();
+  for (int k : p.sequence) p.route.push_back({false, k});
+  if (!paper) {
+    const auto tb = Clock::now();
+    insertBorderPasses(assets, p.segments, p.areas.area_of, p.borders, p.route);
+    p.timings.borders += msSince(tb);
+  }
   for (std::size_t k = 0; k < p.segments.size(); ++k) {
     if (regionOf(int(k)) != p.start_region) {
       p.unreachable.push_back(int(k));
@@ -242,31 +304,51 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
 
   t0 = Clock::now();
   std::size_t count = p.start != p.connections.front().to ? 1 : 0;
-  for (std::size_t n = 0; n < p.sequence.size(); ++n)
-    count += p.connections[n].cells.size() + std::size_t(p.segments[std::size_t(p.sequence[n])].cells());
+  for (std::size_t n = 0; n < p.route.size(); ++n) {
+    const RunRef r = p.route[n];
+    count += p.connections[n].cells.size() +
+             (r.border ? p.borders[std::size_t(r.index)].cells.size() : std::size_t(p.segments[std::size_t(r.index)].cells()));
+  }
   p.waypoints.reserve(count);
   detail::adviseHugePages(p.waypoints.data(), count * sizeof(Waypoint));
   if (p.start != p.connections.front().to)
-    p.waypoints.push_back(makeWaypoint(assets, p.start, WaypointKind::connect, p.sequence.front()));
-  for (std::size_t n = 0; n < p.sequence.size(); ++n) {
-    const int k = p.sequence[n];
-    for (CellIndex c : p.connections[n].cells) p.waypoints.push_back(makeWaypoint(assets, c, WaypointKind::connect, k));
-    const InspectionSegment& s = p.segments[std::size_t(k)];
-    for (int m = 0; m < s.cells(); ++m) p.waypoints.push_back(makeWaypoint(assets, s.at(m), WaypointKind::inspect, k));
+    p.waypoints.push_back(makeWaypoint(assets, p.start, WaypointKind::connect, p.route.front().index));
+  for (std::size_t n = 0; n < p.route.size(); ++n) {
+    const RunRef r = p.route[n];
+    for (CellIndex c : p.connections[n].cells)
+      p.waypoints.push_back(makeWaypoint(assets, c, WaypointKind::connect, r.index));
+    if (r.border) {
+      for (CellIndex c : p.borders[std::size_t(r.index)].cells)
+        p.waypoints.push_back(makeWaypoint(assets, c, WaypointKind::border, r.index));
+      continue;
+    }
+    const InspectionSegment& s = p.segments[std::size_t(r.index)];
+    for (int m = 0; m < s.cells(); ++m) p.waypoints.push_back(makeWaypoint(assets, s.at(m), WaypointKind::inspect, r.index));
   }
 
   PlanStatistics& st = p.stats;
   st.areas = p.areas.areas.size();
   st.segments = p.segments.size();
-  for (const Waypoint& w : p.waypoints) (w.kind == WaypointKind::inspect ? st.inspection_cells : st.connecting_cells)++;
+  st.border_passes = p.borders.size();
+  for (const Waypoint& w : p.waypoints) {
+    if (w.kind == WaypointKind::inspect) ++st.inspection_cells;
+    if (w.kind == WaypointKind::connect) ++st.connecting_cells;
+    if (w.kind == WaypointKind::border) ++st.border_cells;
+  }
   for (std::size_t n = 1; n < p.waypoints.size(); ++n) {
     const Waypoint &a = p.waypoints[n - 1], &b = p.waypoints[n];
     const double d = (b.position - a.position).norm();
-    const bool inspecting = a.kind == WaypointKind::inspect && b.kind == WaypointKind::inspect && a.segment == b.segment;
-    (inspecting ? st.inspection_length_m : st.connecting_length_m) += d;
+    const bool same_run = a.kind == b.kind && a.segment == b.segment;
+    if (same_run && a.kind == WaypointKind::inspect)
+      st.inspection_length_m += d;
+    else if (same_run && a.kind == WaypointKind::border)
+      st.border_length_m += d;
+    else
+      st.connecting_length_m += d;
   }
-  st.path_length_m = st.inspection_length_m + st.connecting_length_m;
+  st.path_length_m = st.inspection_length_m + st.border_length_m + st.connecting_length_m;
   st.coverage = coverage(p.grids, p.waypoints);
+  if (footprint) detail::sensorStatistics(assets, p, *footprint);
   p.timings.projection = msSince(t0);
   p.timings.total = msSince(t_start);
   return p;

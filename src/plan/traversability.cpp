@@ -155,18 +155,18 @@ int Traversability::largestRegion() const {
   return best;
 }
 
-Traversability computeTraversability(const GridGeometry& geometry, std::vector<std::uint8_t> traversable,
-                                     int delta_j) {
-  if (traversable.size() != geometry.cells())
+Traversability traversabilityFromFree(const GridGeometry& geometry, std::vector<std::uint8_t> traversable,
+                                      std::vector<std::uint8_t> free, int delta_j) {
+  if (traversable.size() != geometry.cells() || free.size() != geometry.cells())
     throw InputError("assets", "traversability grid has " + std::to_string(traversable.size()) + " cells, expected " +
                                    std::to_string(geometry.cells()));
-  if (delta_j < 0) throw InputError("--delta-j", "the dilation radius must not be negative");
   Traversability t;
   t.geometry = geometry;
   t.delta_j = delta_j;
   for (auto& v : traversable) v = v != 0 ? 1 : 0;
   t.traversable = std::move(traversable);
-  dilatedFree(geometry, t.traversable, delta_j, t.free);
+  t.free = std::move(free);
+  for (std::size_t k = 0; k < t.free.size(); ++k) t.free[k] = (t.free[k] && t.traversable[k]) ? 1 : 0;
 
   std::vector<std::uint8_t> blocked;
   detail::assignLarge(blocked, t.free.size(), std::uint8_t(0));
@@ -176,7 +176,19 @@ Traversability computeTraversability(const GridGeometry& geometry, std::vector<s
   return t;
 }
 
-Traversability computeTraversability(const GridAssets& assets, int delta_j) {
+Traversability computeTraversability(const GridGeometry& geometry, std::vector<std::uint8_t> traversable,
+                                     int delta_j) {
+  if (traversable.size() != geometry.cells())
+    throw InputError("assets", "traversability grid has " + std::to_string(traversable.size()) + " cells, expected " +
+                                   std::to_string(geometry.cells()));
+  if (delta_j < 0) throw InputError("--delta-j", "the dilation radius must not be negative");
+  for (auto& v : traversable) v = v != 0 ? 1 : 0;
+  std::vector<std::uint8_t> free;
+  dilatedFree(geometry, traversable, delta_j, free);
+  return traversabilityFromFree(geometry, std::move(traversable), std::move(free), delta_j);
+}
+
+std::vector<std::uint8_t> traversabilityGrid(const GridAssets& assets) {
   const GridGeometry& g = assets.geometry;
   if (assets.label.size() != g.cells() || assets.radius.size() != g.cells() || assets.normal.size() != 3 * g.cells())
     throw InputError("assets", "the label, radius and normal layers do not match the " + std::to_string(g.i_max) +
@@ -195,7 +207,11 @@ Traversability computeTraversability(const GridAssets& assets, int delta_j) {
                                      "' (traversable) but has no radius; re-run prepare");
     }
   }
-  return computeTraversability(g, std::move(b), delta_j);
+  return b;
+}
+
+Traversability computeTraversability(const GridAssets& assets, int delta_j) {
+  return computeTraversability(assets.geometry, traversabilityGrid(assets), delta_j);
 }
 
 }  // namespace climbcover

@@ -8,12 +8,14 @@ std::string_view name(WaypointKind kind) {
       return "inspect";
     case WaypointKind::connect:
       return "connect";
+    case WaypointKind::border:
+      return "border";
   }
   return "unknown";
 }
 
 std::optional<WaypointKind> parseWaypointKind(std::string_view text) {
-  for (WaypointKind k : {WaypointKind::inspect, WaypointKind::connect})
+  for (WaypointKind k : {WaypointKind::inspect, WaypointKind::connect, WaypointKind::border})
     if (text == name(k)) return k;
   return std::nullopt;
 }

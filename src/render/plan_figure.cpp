@@ -27,10 +27,15 @@ cv::Mat paledCells(const GridAssets& a, const Plan& p) {
 std::vector<std::string> planTitle(const Plan& p, const std::string& what) {
   char a[200], b[200];
   std::snprintf(a, sizeof(a), "Plan over the label map (paper Fig. 6): %s", what.c_str());
+  char spacing[64];
+  if (p.spacing == PlanSpacing::paper)
+    std::snprintf(spacing, sizeof(spacing), "delta_j %d", p.delta_j);
+  else
+    std::snprintf(spacing, sizeof(spacing), "sensor spacing, %zu border passes", p.stats.border_passes);
   std::snprintf(b, sizeof(b),
-                "order %s, delta_j %d: %zu segments in %zu areas; path %.1f m (connecting %.1f m, %zu waypoints); "
+                "order %s, %s: %zu segments in %zu areas; path %.1f m (connecting %.1f m, %zu waypoints); "
                 "%zu of %zu free cells covered",
-                std::string(name(p.order)).c_str(), p.delta_j, p.stats.segments, p.stats.areas, p.stats.path_length_m,
+                std::string(name(p.order)).c_str(), spacing, p.stats.segments, p.stats.areas, p.stats.path_length_m,
                 p.stats.connecting_length_m, p.stats.connecting_cells, p.stats.coverage.covered_free_cells,
                 p.stats.coverage.free_cells);
   return {a, b};
@@ -39,6 +44,7 @@ std::vector<std::string> planTitle(const Plan& p, const std::string& what) {
 std::vector<LegendEntry> planLegend(const GridAssets& a, const Plan& p) {
   std::vector<LegendEntry> legend = {{kInspectBgr, "inspection segment p_k", LegendMark::line},
                                      {kConnectBgr, "connecting segment d_k1,k2", LegendMark::thin_line},
+                                     {kBorderBgr, "border pass", LegendMark::line},
                                      {kStartBgr, "start", LegendMark::circle},
                                      {cv::Scalar(0, 0, 0), "end", LegendMark::square}};
   if (!p.unreachable.empty())
@@ -77,6 +83,11 @@ void drawPlan(MapFigure& fig, const GridAssets& a, const Plan& p) {
   for (int k : p.sequence) {
     const InspectionSegment& s = p.segments[std::size_t(k)];
     cv::line(img, fig.centre(s.begin()), fig.centre(s.end()), kInspectBgr, thick, cv::LINE_8);
+  }
+  for (const BorderPass& b : p.borders) {
+    for (std::size_t n = 1; n < b.cells.size(); ++n)
+      cv::line(img, fig.centre(b.cells[n - 1]), fig.centre(b.cells[n]), kBorderBgr, thick, cv::LINE_8);
+    if (b.cells.size() == 1) cv::circle(img, fig.centre(b.cells[0]), thick, kBorderBgr, cv::FILLED, cv::LINE_8);
   }
   const int r = std::max(5, int(fig.scale()));
   if (!p.waypoints.empty()) {

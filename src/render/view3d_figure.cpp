@@ -104,10 +104,11 @@ cv::Mat renderView(const Scene& scene, const LabelTable& labels, const Viewpoint
     const std::vector<Waypoint>& w = *scene.path;
     const double bias = std::max(0.1, 2 * scene.spacing);
     for (std::size_t n = 1; n < w.size(); ++n) {
-      const bool inspect = w[n].kind == WaypointKind::inspect && w[n - 1].kind == WaypointKind::inspect &&
-                           w[n].segment == w[n - 1].segment;
-      z.line(cam.project(w[n - 1].position), cam.project(w[n].position), 0,
-             toVec(inspect ? kInspectBgr : kConnectBgr), bias);
+      const bool run = w[n].kind == w[n - 1].kind && w[n].segment == w[n - 1].segment;
+      const cv::Scalar& colour = !run || w[n].kind == WaypointKind::connect ? kConnectBgr
+                                 : w[n].kind == WaypointKind::border        ? kBorderBgr
+                                                                            : kInspectBgr;
+      z.line(cam.project(w[n - 1].position), cam.project(w[n].position), 0, toVec(colour), bias);
     }
   }
   for (std::size_t n = 1; n < scene.track.size(); ++n)

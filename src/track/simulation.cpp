@@ -131,7 +131,7 @@ class Tracker {
   // segment of a single cell (beside the seam, between obstacles) has no
   // leg inside it.
   bool onInspectionLeg(std::size_t k) const {
-    return plan_.waypoints[k - 1].kind == WaypointKind::inspect || plan_.waypoints[k].kind == WaypointKind::inspect;
+    return scans(plan_.waypoints[k - 1].kind) || scans(plan_.waypoints[k].kind);
   }
 
   // Distance to the legs around target k, each the unfolded straight line

@@ -17,6 +17,7 @@ namespace climbcover::io {
 // segments red, connecting segments brown.
 inline constexpr Rgb kInspectColour{220, 20, 20};
 inline constexpr Rgb kConnectColour{140, 80, 30};
+inline constexpr Rgb kBorderColour{90, 0, 140};  // border passes: deep violet, unlike any label
 
 std::string pathPly(const Plan& plan);
 

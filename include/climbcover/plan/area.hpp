@@ -58,5 +58,10 @@ std::pair<int, int> obstaclePair(const InspectionSegment& segment, const Travers
 // Algorithm 1 over S (ascending j, as sampleSegments returns it; throws
 // std::invalid_argument otherwise), with grids.delta_j as delta_j.
 AreaDecomposition decomposeAreas(const std::vector<InspectionSegment>& segments, const Traversability& grids);
+// The same for any lattice (issue 13's --spacing sensor): a segment in
+// column j joins the area whose last segment lies in column previous[j]
+// (spacing.hpp's Lattice::previous) instead of j - delta_j.
+AreaDecomposition decomposeAreas(const std::vector<InspectionSegment>& segments, const Traversability& grids,
+                                 const std::vector<int>& previous);
 
 }  // namespace climbcover

@@ -54,4 +54,14 @@ struct InspectionSegment {
 // segment in ascending i (reversed = false). grids.delta_j is the spacing.
 std::vector<InspectionSegment> sampleSegments(const Traversability& grids);
 
+// --spacing sensor (issue 13): every maximal free run along i in the given
+// lattice columns, in the same order as sampleSegments. No orphan rule: the
+// planner adds extra segments where its sensor model finds free cells that
+// neither these nor the border passes scan (segmentThrough).
+std::vector<InspectionSegment> latticeSegments(const Traversability& grids, const std::vector<int>& columns);
+// The maximal free run along i through free cell c, marked extra.
+InspectionSegment segmentThrough(const Traversability& grids, CellIndex c);
+// Sorts into sampling order (ascending j, then i_first).
+void sortSegments(std::vector<InspectionSegment>& segments);
+
 }  // namespace climbcover

@@ -21,8 +21,10 @@
 
 #include "climbcover/core/grid.hpp"
 #include "climbcover/plan/area.hpp"
+#include "climbcover/plan/border_pass.hpp"
 #include "climbcover/plan/connecting_segment.hpp"
 #include "climbcover/plan/inspection_segment.hpp"
+#include "climbcover/plan/spacing.hpp"
 #include "climbcover/plan/traversability.hpp"
 #include "climbcover/plan/waypoint.hpp"
 
@@ -35,9 +37,21 @@ enum class PlanOrder : std::uint8_t {
 std::string_view name(PlanOrder order);
 std::optional<PlanOrder> parsePlanOrder(std::string_view text);
 
+// Issue 13: how far apart the inspection segments are, and what keeps the
+// robot off obstacles (spacing.hpp, clearance.hpp, border_pass.hpp).
+enum class PlanSpacing : std::uint8_t {
+  sensor,  // footprints meet with --overlap to spare on the skin; --clearance metres; border passes
+  paper,   // the paper's delta_j columns, which is also the obstacle margin; no border passes
+};
+std::string_view name(PlanSpacing spacing);
+std::optional<PlanSpacing> parsePlanSpacing(std::string_view text);
+
 struct PlannerSettings {
   double sensor_width = 0.8;           // l_sensor in metres (--sensor-width)
-  std::optional<int> delta_j;          // --delta-j: overrides floor(l_sensor / (2 dz))
+  std::optional<int> delta_j;          // --delta-j: overrides floor(l_sensor / (2 dz)) (--spacing paper only)
+  PlanSpacing spacing = PlanSpacing::sensor;  // --spacing
+  double overlap = 0.05;               // --overlap, metres: neighbouring footprints overlap by this much
+  double clearance = 0.3;              // --clearance, metres on the skin from the robot's centre to obstacles
   PlanOrder order = PlanOrder::areas;  // --order
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
@@ -50,10 +64,12 @@ struct PlannerSettings {
 
 // delta_j for `geometry`, checked: throws InputError naming --sensor-width
 // or --delta-j when it is below 1 or the sensor is wider than the grid.
+// With --spacing sensor, the sensor's half-width in columns (may be 0), and
+// --overlap and --clearance are checked instead.
 int resolveDeltaJ(const PlannerSettings& settings, const GridGeometry& geometry);
 
-// Coverage as the issue defines it: a cell is covered when an `inspect`
-// waypoint in the same row i lies within delta_j columns of it.
+// Coverage as the issue defines it: a cell is covered when an `inspect` (or
+// `border`) waypoint in the same row i lies within delta_j columns of it.
 struct CoverageCounts {
   std::size_t free_cells = 0, covered_free_cells = 0;
   std::size_t traversable_cells = 0, covered_traversable_cells = 0;
@@ -68,23 +84,38 @@ struct PlanStatistics {
   // when both ends lie in the same inspection segment, connecting otherwise.
   double inspection_length_m = 0, connecting_length_m = 0, path_length_m = 0;
   CoverageCounts coverage;
+  // --spacing sensor: the border passes, and what the planner's sensor model
+  // (sensor_footprint.hpp) expects the plan to scan.
+  std::size_t border_passes = 0, border_cells = 0;
+  double border_length_m = 0;  // also part of path_length_m, not of inspection_length_m
+  std::size_t model_traversable_cells = 0, model_scanned_cells = 0;
+  double model_mean_multiplicity = 0;  // scans per scanned traversable cell
   std::size_t unreachable_segments = 0, unreachable_cells = 0;  // cells of those segments
 };
 
 struct PlanTimings {  // milliseconds, steady_clock
   double grids = 0, sampling = 0, ordering = 0, connecting = 0, projection = 0, total = 0;
+  double borders = 0;  // tracing and inserting the border passes (part of sampling + ordering in total)
 };
 
 struct Plan {
   PlanOrder order = PlanOrder::areas;
   int delta_j = 0;
   double sensor_width = 0;  // as given (delta_j may override it)
+  PlanSpacing spacing = PlanSpacing::sensor;
+  double overlap = 0, clearance = 0;  // as given (used with --spacing sensor)
+  Lattice lattice;                    // the lattice columns of the sampling
   Traversability grids;
   std::vector<InspectionSegment> segments;  // S in sampling order, `reversed` as travelled
   AreaDecomposition areas;                  // Algorithm 1, computed for both orders
   std::vector<int> sequence;                // the reachable segments in travel order
-  // connections[n] leads into sequence[n]: [0] from the start cell (empty
-  // when the start is the first segment's first cell), then d_{k1,k2}.
+  std::vector<BorderPass> borders;          // in travel order (--spacing sensor)
+  // Every run in travel order: the segments of `sequence` with the border
+  // passes inserted. connections[n] leads into route[n]: [0] from the start
+  // cell (empty when the start is the first segment's first cell), then
+  // d_{k1,k2}; a connection's from_segment / to_segment are the segment
+  // index, or segments.size() + b for border pass b.
+  std::vector<RunRef> route;
   std::vector<ConnectingSegment> connections;
   std::vector<int> unreachable;  // segments outside the start's region, in sampling order
   CellIndex start;

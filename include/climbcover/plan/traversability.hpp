@@ -32,7 +32,8 @@ namespace climbcover {
 
 struct Traversability {
   GridGeometry geometry;
-  int delta_j = 0;                        // dilation radius, cells
+  int delta_j = 0;                        // dilation radius, cells (--spacing paper); nominal spacing otherwise
+  double clearance_m = 0;                 // metric clearance (clearance.hpp), 0 when the margin is delta_j cells
   std::vector<std::uint8_t> traversable;  // B(i, j), 0 or 1
   std::vector<std::uint8_t> free;         // 1 where the robot's sensor centre may go
   std::vector<std::int32_t> obstacle;     // O(i, j): 0 on free cells, else 1..obstacles
@@ -59,5 +60,11 @@ Traversability computeTraversability(const GridAssets& assets, int delta_j);
 // traversable); used by tests and by callers that build B themselves.
 Traversability computeTraversability(const GridGeometry& geometry, std::vector<std::uint8_t> traversable,
                                      int delta_j);
+// The same with a ready free mask (the metric clearance of clearance.hpp):
+// O and the regions are derived from it exactly as above.
+Traversability traversabilityFromFree(const GridGeometry& geometry, std::vector<std::uint8_t> traversable,
+                                      std::vector<std::uint8_t> free, int delta_j);
+// B from the labels, checked as above (InputError for broken layers).
+std::vector<std::uint8_t> traversabilityGrid(const GridAssets& assets);
 
 }  // namespace climbcover

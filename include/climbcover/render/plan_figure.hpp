@@ -14,6 +14,7 @@ namespace climbcover::render {
 
 inline const cv::Scalar kInspectBgr(20, 20, 220);    // path.ply's inspection red
 inline const cv::Scalar kConnectBgr(200, 110, 20);   // blue: unlike any label colour
+inline const cv::Scalar kBorderBgr(140, 0, 90);      // path.ply's border-pass violet
 inline const cv::Scalar kStartBgr(0, 170, 0);
 inline const cv::Scalar kTrackBgr(200, 0, 200);
 

@@ -1,0 +1,71 @@
+// Border passes (issue 13): runs along the borders of the free space that
+// scan the skin the sweep of inspection segments cannot reach.
+//
+// Like the headland passes of field coverage planners, a border pass
+// follows the boundary of the free mask, i.e. the obstacle's border at the
+// clearance distance, with the sensor line across its direction of travel:
+// it scans the band between the free space and the obstacle (the clearance
+// is below half the sensor's width), the skin between a segment's end and
+// its obstacle, and strips narrower than one spacing.
+//
+// Tracing: the boundary of each free-space region is traced cell by cell
+// (8-connected, OpenCV's border following on the free mask of that region;
+// the grid's edge rows are an edge of the image, so no step crosses the
+// seam). A boundary cell is on an obstacle border when one of its
+// 8-neighbours inside the grid is not free; the rest (the seam rows and the
+// grid's axial ends) are no border. Each border is cut down to what it adds:
+// a cell is useful when its line scans a traversable cell nothing has
+// scanned yet (SensorFootprint), the pass keeps its useful cells and the
+// gaps of fewer than kMaxGap useless cells between them, and a border that
+// is useful all round stays a closed loop. Borders are taken in tracing
+// order, each against what the sweep and the passes before it scan.
+//
+// Ordering: a border pass is a run with an entry and an exit, like an
+// inspection segment, and goes where it adds the least travel: cheapest
+// insertion into the travel order (both directions, and for a loop the cell
+// nearest the run before it), by the metric distance on the unfolded skin
+// between the ends. It then belongs to the area of the run before it.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "climbcover/core/grid.hpp"
+#include "climbcover/plan/inspection_segment.hpp"
+
+namespace climbcover {
+
+struct Traversability;
+class SensorFootprint;
+
+struct BorderPass {
+  std::vector<CellIndex> cells;  // in travel order, consecutive cells 8-neighbours
+  bool closed = false;           // a loop: the last cell neighbours the first
+  int area = -1;                 // the area a_m it is travelled in (-1 before any area)
+  CellIndex begin() const { return cells.front(); }
+  CellIndex end() const { return cells.back(); }
+};
+
+// One entry of the travel order: an inspection segment p_k or a border pass.
+struct RunRef {
+  bool border = false;
+  int index = 0;  // into Plan::segments or Plan::borders
+  bool operator==(const RunRef& o) const { return border == o.border && index == o.index; }
+};
+
+inline constexpr int kMaxGap = 4;
+
+// The border passes of free-space region `region`. `scanned` counts the scans
+// per cell so far (the sweep), and is updated with the passes' scans;
+// `target` marks the skin to scan (traversable cells).
+std::vector<BorderPass> traceBorderPasses(const Traversability& grids, int region, SensorFootprint& footprint,
+                                          std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target);
+
+// Inserts every pass into `route` (segments only, in travel order, none
+// before route[0]) where it adds the least travel, and sets its area from
+// `area_of` (per segment). Passes that begin where the run before them ends
+// (or end where the next begins) lose that cell, so that consecutive
+// waypoints stay distinct; a pass left empty is dropped.
+void insertBorderPasses(const GridAssets& assets, const std::vector<InspectionSegment>& segments,
+                        const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route);
+
+}  // namespace climbcover

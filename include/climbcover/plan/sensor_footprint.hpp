@@ -1,0 +1,79 @@
+// The planner's model of what the sensor scans (issue 13), used to place
+// the border passes and the extra segments and to report the expected
+// coverage in plan.json. `coverage` (the skin-coverage library) measures the
+// same on the mesh; this model only has to be good enough to decide where a
+// pass is needed.
+//
+// The sensor is a line `width` long on the skin, across the direction of
+// travel, centred on the robot. Around a cell the skin is taken as flat with
+// the cell's own metric: rho dtheta metres per row, and per column the
+// meridian step sqrt(dz^2 + (d rho / d j)^2), which is longer than dz where
+// the skin is inclined to the axis (nose, tail cone, fairings). A cell is
+// scanned by a run (an inspection segment or a border pass) when its centre
+// lies under the line at one of the run's waypoints; the line there is
+// across the run's direction at that waypoint. Rows wrap across the seam
+// (the sensor sees the skin on the other side), columns stop at the grid's
+// ends.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "climbcover/core/grid.hpp"
+
+namespace climbcover {
+
+class SensorFootprint {
+ public:
+  SensorFootprint(const GridAssets& assets, double width);
+
+  double width() const { return width_; }
+  // Metres per row (across) and per column (along the meridian) at cell k.
+  double rowMetres(std::size_t k) const { return row_m_[k]; }
+  double columnMetres(std::size_t k) const { return col_m_[k]; }
+
+  // Calls visit(cell index) for each cell under the line at `at`, the robot
+  // travelling towards `toward` (an 8-neighbour, or `at` itself for a run of
+  // one cell: the line is then along the axis). A cell may be visited twice.
+  template <class Visit>
+  void line(CellIndex at, int di, int dj, Visit&& visit) const;
+
+  // Scans of one run (its cells in travel order) added to `count` (one per
+  // cell per run, whatever the number of waypoints over it).
+  void addRun(const std::vector<CellIndex>& cells, std::vector<std::uint16_t>& count);
+  // Number of cells of `mask` that the run would scan for the first time.
+  std::size_t newCells(const std::vector<CellIndex>& cells, const std::vector<std::uint16_t>& count,
+                       const std::vector<std::uint8_t>& mask);
+
+ private:
+  GridGeometry g_;
+  double width_;
+  std::vector<double> row_m_, col_m_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+};
+
+template <class Visit>
+void SensorFootprint::line(CellIndex at, int di, int dj, Visit&& visit) const {
+  const std::size_t k = g_.index(at);
+  const double rm = row_m_[k], cm = col_m_[k];
+  // Travel direction in metres, then the line across it.
+  double tu = di * rm, tv = dj * cm;
+  if (di == 0 && dj == 0) tu = 1, tv = 0;
+  const double n = std::hypot(tu, tv);
+  const double nu = -tv / n, nv = tu / n;  // unit normal (metres across, metres along)
+  const double half = width_ / 2;
+  const double step = 0.5 * std::min(rm, cm);
+  const int samples = int(std::ceil(half / step));
+  for (int s = -samples; s <= samples; ++s) {
+    const double t = std::clamp(s * step, -half, half);
+    const int i = at.i + int(std::lround(t * nu / rm));
+    const int j = at.j + int(std::lround(t * nv / cm));
+    if (j < 0 || j >= g_.j_max) continue;
+    visit(g_.index(g_.wrapRow(i), j));
+  }
+}
+
+}  // namespace climbcover

@@ -1,0 +1,202 @@
+#include "climbcover/plan/border_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "climbcover/plan/sensor_footprint.hpp"
+#include "climbcover/plan/traversability.hpp"
+
+namespace climbcover {
+namespace {
+
+bool onObstacleBorder(const Traversability& t, CellIndex c) {
+  const GridGeometry& g = t.geometry;
+  for (int di = -1; di <= 1; ++di)
+    for (int dj = -1; dj <= 1; ++dj) {
+      const int i = c.i + di, j = c.j + dj;
+      if ((di || dj) && g.inside(i, j) && !t.isFree(i, j)) return true;
+    }
+  return false;
+}
+
+// Per cell of a cyclic contour: does its line scan a target cell nothing
+// has scanned yet?
+std::vector<std::uint8_t> usefulCells(const std::vector<CellIndex>& c, const SensorFootprint& fp,
+                                      const std::vector<std::uint16_t>& scanned,
+                                      const std::vector<std::uint8_t>& target) {
+  const std::size_t n = c.size();
+  std::vector<std::uint8_t> useful(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const CellIndex a = c[(k + n - 1) % n], b = c[(k + 1) % n];
+    int di = b.i - a.i, dj = b.j - a.j;
+    if (n == 1 || (di == 0 && dj == 0)) di = c[k].i - a.i, dj = c[k].j - a.j;  // a spur's tip
+    bool hit = false;
+    fp.line(c[k], di, dj, [&](std::size_t q) { hit = hit || (target[q] && scanned[q] == 0); });
+    useful[k] = hit;
+  }
+  return useful;
+}
+
+// Useful stretches of the cyclic contour c where `keep` holds (border
+// cells), gaps under kMaxGap bridged.
+void cutPasses(const std::vector<CellIndex>& c, const std::vector<std::uint8_t>& border,
+               const std::vector<std::uint8_t>& useful, std::vector<BorderPass>& out) {
+  const std::size_t n = c.size();
+  // A cell is kept when it is a useful border cell; start the walk right
+  // after a cell that is not kept, so no stretch wraps around the start.
+  std::vector<std::uint8_t> keep(n);
+  for (std::size_t k = 0; k < n; ++k) keep[k] = border[k] && useful[k];
+  std::size_t start = n;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!keep[k]) {
+      start = k;
+      break;
+    }
+  if (start == n) {  // useful all round: one loop
+    BorderPass p;
+    p.cells = c;
+    p.closed = n > 2;
+    out.push_back(std::move(p));
+    return;
+  }
+  BorderPass cur;
+  std::size_t gap = 0;
+  for (std::size_t s = 1; s <= n; ++s) {
+    const std::size_t k = (start + s) % n;
+    if (keep[k]) {
+      if (!cur.cells.empty() && gap > 0) {
+        if (gap < std::size_t(kMaxGap)) {  // bridge it
+          for (std::size_t b = gap; b > 0; --b) cur.cells.push_back(c[(k + n - b) % n]);
+        } else {
+          out.push_back(std::move(cur));
+          cur = BorderPass();
+        }
+      }
+      gap = 0;
+      cur.cells.push_back(c[k]);
+    } else if (!cur.cells.empty()) {
+      // A gap bridged must stay on the border: a non-border cell ends the pass.
+      if (!border[k]) {
+        out.push_back(std::move(cur));
+        cur = BorderPass();
+        gap = 0;
+      } else {
+        ++gap;
+      }
+    }
+  }
+  if (!cur.cells.empty()) out.push_back(std::move(cur));
+}
+
+double skinDistance(const GridAssets& a, CellIndex p, CellIndex q) {
+  const GridGeometry& g = a.geometry;
+  const double rp = a.radius[g.index(p)], rq = a.radius[g.index(q)];
+  return std::hypot(0.5 * (rp + rq) * g.dtheta * (p.i - q.i), g.dz * (p.j - q.j));
+}
+
+}  // namespace
+
+std::vector<BorderPass> traceBorderPasses(const Traversability& t, int region, SensorFootprint& fp,
+                                          std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target) {
+  const GridGeometry& g = t.geometry;
+  cv::Mat1b mask(g.i_max, g.j_max, std::uint8_t(0));
+  for (int i = 0; i < g.i_max; ++i)
+    for (int j = 0; j < g.j_max; ++j) mask(i, j) = t.region[g.index(i, j)] == region ? 1 : 0;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  std::vector<BorderPass> out;
+  std::vector<CellIndex> c;
+  for (const auto& contour : contours) {
+    c.clear();
+    for (const cv::Point& p : contour) c.push_back({p.y, p.x});
+    std::vector<std::uint8_t> border(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) border[k] = onObstacleBorder(t, c[k]);
+    const std::vector<std::uint8_t> useful = usefulCells(c, fp, scanned, target);
+    const std::size_t first = out.size();
+    cutPasses(c, border, useful, out);
+    for (std::size_t n = first; n < out.size(); ++n) fp.addRun(out[n].cells, scanned);
+  }
+  return out;
+}
+
+void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment>& segments,
+                        const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
+  const auto first = [&](const RunRef& r) {
+    return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
+  };
+  const auto last = [&](const RunRef& r) {
+    return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
+  };
+  for (std::size_t b = 0; b < passes.size(); ++b) {
+    BorderPass& p = passes[b];
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_at = route.size();
+    bool best_reverse = false;
+    std::size_t best_rotate = 0;
+    const std::size_t len = p.cells.size();
+    for (std::size_t n = 1; n <= route.size(); ++n) {
+      const CellIndex x = last(route[n - 1]);
+      const bool has_next = n < route.size();
+      const CellIndex y = has_next ? first(route[n]) : x;
+      const double base = has_next ? skinDistance(a, x, y) : 0;
+      if (p.closed) {
+        // Enter at a cell near x, go round, leave from the cell before it.
+        const std::size_t stride = std::max<std::size_t>(1, len / 16);
+        for (std::size_t r = 0; r < len; r += stride) {
+          const double cost = skinDistance(a, x, p.cells[r]) +
+                              (has_next ? skinDistance(a, p.cells[(r + len - 1) % len], y) : 0) - base;
+          if (cost < best) best = cost, best_at = n, best_rotate = r, best_reverse = false;
+        }
+        continue;
+      }
+      for (bool reverse : {false, true}) {
+        const CellIndex in = reverse ? p.end() : p.begin(), out = reverse ? p.begin() : p.end();
+        const double cost = skinDistance(a, x, in) + (has_next ? skinDistance(a, out, y) : 0) - base;
+        if (cost < best) best = cost, best_at = n, best_reverse = reverse;
+      }
+    }
+    if (p.closed) std::rotate(p.cells.begin(), p.cells.begin() + std::ptrdiff_t(best_rotate), p.cells.end());
+    if (best_reverse) std::reverse(p.cells.begin(), p.cells.end());
+    route.insert(route.begin() + std::ptrdiff_t(best_at), RunRef{true, int(b)});
+  }
+  // Areas and junctions, in travel order.
+  int area = -1;
+  for (std::size_t n = 0; n < route.size(); ++n) {
+    if (!route[n].border) {
+      area = area_of[std::size_t(route[n].index)];
+      continue;
+    }
+    BorderPass& p = passes[std::size_t(route[n].index)];
+    p.area = area;
+    if (n > 0 && !p.cells.empty() && p.cells.front() == last(route[n - 1])) p.cells.erase(p.cells.begin());
+    if (n + 1 < route.size() && !p.cells.empty() && !route[n + 1].border && p.cells.back() == first(route[n + 1]))
+      p.cells.pop_back();
+    if (p.cells.size() < 3) p.closed = false;
+  }
+  // Drop the passes left empty, renumbering the rest in travel order.
+  std::vector<BorderPass> kept;
+  std::vector<RunRef> out;
+  for (const RunRef& r : route) {
+    if (!r.border) {
+      out.push_back(r);
+      continue;
+    }
+    BorderPass& p = passes[std::size_t(r.index)];
+    if (p.cells.empty()) continue;
+    // An empty pass dropped may leave two equal cells side by side; a
+    // pass that now begins where the run before it ends loses that cell.
+    if (!out.empty() && p.cells.front() == (out.back().border ? kept[std::size_t(out.back().index)].end()
+                                                               : segments[std::size_t(out.back().index)].end())) {
+      p.cells.erase(p.cells.begin());
+      if (p.cells.empty()) continue;
+    }
+    out.push_back({true, int(kept.size())});
+    kept.push_back(std::move(p));
+  }
+  passes = std::move(kept);
+  route = std::move(out);
+}
+
+}  // namespace climbcover
