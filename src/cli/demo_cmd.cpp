@@ -1,7 +1,9 @@
 // `climbcover demo -o DIR`: the whole pipeline on the bundled example
-// aircraft. prepare -> DIR/assets, plan (Algorithm 1) -> DIR/plan, and the
-// paper's baseline without sorting by areas -> DIR/plan-none, with the
-// comparison of the paper's Table 5; the figures of `render` -> DIR/render.
+// aircraft. prepare -> DIR/assets; the default plan (sensor-width spacing,
+// border passes) -> DIR/plan; the paper's method (--spacing paper) sorted by
+// areas -> DIR/plan-paper and its baseline without sorting -> DIR/plan-none,
+// with the comparison of the paper's Table 5 and of the two spacings; the
+// figures of `render` -> DIR/render.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +12,7 @@
 
 #include "climbcover/cloud/cloud_io.hpp"
 #include "climbcover/core/error.hpp"
+#include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
@@ -18,6 +21,8 @@
 namespace climbcover::cli {
 namespace fs = std::filesystem;
 namespace {
+
+constexpr double kRobotSpeed = 0.1;  // m/s, the paper's robot (track's --speed default)
 
 struct DemoOptions {
   std::string output = "demo", data;
@@ -53,42 +58,60 @@ void runDemo(const DemoOptions& o, const Output& out) {
   struct Row {
     const char* name;
     PlanStatistics stats;
+    io::ExpectedCoverage skin;
   };
   std::vector<Row> rows;
   std::vector<Plan> plans;  // kept for the figures
-  for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+  // The paper's method with and without sorting by areas (Table 5), then
+  // the default: sensor-width spacing, metric clearance, border passes.
+  struct Variant {
+    PlanSpacing spacing;
+    PlanOrder order;
+    const char* folder;
+    const char* name;
+  };
+  for (const Variant& v : {Variant{PlanSpacing::paper, PlanOrder::areas, "plan-paper", "paper: sorting by areas"},
+                           Variant{PlanSpacing::paper, PlanOrder::none, "plan-none", "paper: without sorting"},
+                           Variant{PlanSpacing::sensor, PlanOrder::areas, "plan", "default: sensor spacing"}}) {
     PlannerSettings s;
-    s.order = order;
-    const fs::path target = dir / (order == PlanOrder::areas ? "plan" : "plan-none");
-    out.progress("demo: plan --order " + std::string(name(order)) + " -> " + target.string());
+    s.spacing = v.spacing;
+    s.order = v.order;
+    const fs::path target = dir / v.folder;
+    out.progress("demo: plan --spacing " + std::string(name(v.spacing)) + " --order " + std::string(name(v.order)) +
+                 " -> " + target.string());
     const Plan p = plan(prepared.assets.grid, s);
     io::PlanOutputOptions po;
     po.assets_dir = dir / "assets";
     io::writePlan(target, prepared.assets.grid, p, po);
-    rows.push_back({order == PlanOrder::areas ? "with sorting by areas" : "without sorting by areas", p.stats});
+    rows.push_back({v.name, p.stats, io::expectedSkinCoverage(prepared.assets.grid, p.waypoints, p.sensor_width)});
     plans.push_back(p);
   }
   out.progress("demo: render -> " + (dir / "render").string());
   render::RenderInput figures;
   figures.assets = &prepared.assets.grid;
   figures.cloud = &prepared.cloud;
-  figures.plan = &plans[0];
+  figures.plan = &plans[2];
   figures.plan_none = &plans[1];
   writeFigures(dir / "render", render::renderFigures(figures));
   const GridGeometry& g = prepared.assets.grid.geometry;
-  std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments\n", g.i_max,
-              g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
-  std::printf("%-26s %12s %12s %10s\n", "", "path (m)", "connect wp", "coverage");
+  std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments (paper spacing)\n",
+              g.i_max, g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
+  std::printf("%-26s %10s %10s %11s %10s %12s\n", "", "path (m)", "time (h)", "connect wp", "skin scan",
+              "multiplicity");
   for (const Row& r : rows)
-    std::printf("%-26s %12.1f %12zu %9.2f%%\n", r.name, r.stats.path_length_m, r.stats.connecting_cells,
-                r.stats.coverage.free_cells
-                    ? 100.0 * double(r.stats.coverage.covered_free_cells) / double(r.stats.coverage.free_cells)
-                    : 100.0);
-  std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
+    std::printf("%-26s %10.1f %10.2f %11zu %9.2f%% %12.2f\n", r.name, r.stats.path_length_m,
+                r.stats.path_length_m / kRobotSpeed / 3600.0, r.stats.connecting_cells, 100.0 * r.skin.scanned_share,
+                r.skin.mean_multiplicity);
+  std::printf("ratio areas/none (paper spacing): path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
-              dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
+  std::printf("ratio default/paper (both sorted by areas): path %.2f; time at %.1f m/s, skin scanned by the sensor model "
+              "of `coverage`\n",
+              rows[2].stats.path_length_m / rows[0].stats.path_length_m, kRobotSpeed);
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-paper, "
+              "%s/plan-none, %s/render (figures)\n",
+              dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str(),
+              dir.string().c_str());
 }
 
 }  // namespace

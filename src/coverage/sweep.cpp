@@ -187,8 +187,7 @@ std::vector<SensorPose> posesFromWaypoints(const GridAssets& assets, const std::
                                                         : assets.frame.radial(assets.geometry.theta(p.cell.i));
   };
   const auto on_segment = [&](std::size_t n) {  // leg n -> n+1
-    return n + 1 < w.size() && w[n].kind == WaypointKind::inspect && w[n + 1].kind == WaypointKind::inspect &&
-           w[n].segment == w[n + 1].segment;
+    return n + 1 < w.size() && scans(w[n].kind) && w[n + 1].kind == w[n].kind && w[n].segment == w[n + 1].segment;
   };
   const double t0 = assets.geometry.theta(w[0].cell.i);
   const Eigen::Vector3d plus_theta = -std::sin(t0) * assets.frame.ex() + std::cos(t0) * assets.frame.ey();

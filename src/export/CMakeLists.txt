@@ -9,7 +9,8 @@ add_library(climbcover_export STATIC
   write_plan.cpp
   plan_folder.cpp
   poses_csv.cpp
+  expected_coverage.cpp
 )
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc opencv_imgcodecs)

@@ -35,12 +35,20 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
                    {"covered_free_cells", s.coverage.covered_free_cells},
                    {"traversable_cells", s.coverage.traversable_cells},
                    {"covered_traversable_cells", s.coverage.covered_traversable_cells}};
+  if (options.expected) {
+    const ExpectedCoverage& e = *options.expected;
+    j["expected_skin_coverage"] = {{"model", "coverage: skin samples from the grid, sensor swept along the waypoints"},
+                                   {"sample_spacing_m", e.sample_spacing_m},
+                                   {"skin_area_m2", e.skin_area_m2},
+                                   {"scanned_area_m2", e.scanned_area_m2},
+                                   {"scanned_share", e.scanned_share},
+                                   {"mean_multiplicity", e.mean_multiplicity},
+                                   {"area_by_passes_m2", e.area_by_passes}};
+  }
   if (p.spacing == PlanSpacing::sensor)
-    j["expected_skin_coverage"] = {
-        {"model", "planner"},
+    j["planner_scan_model"] = {
         {"traversable_cells", s.model_traversable_cells},
         {"scanned_cells", s.model_scanned_cells},
-        {"scanned_share", s.model_traversable_cells ? double(s.model_scanned_cells) / double(s.model_traversable_cells) : 1.0},
         {"mean_multiplicity", s.model_mean_multiplicity}};
   j["unreachable_cells"] = s.unreachable_cells;
   nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();

@@ -1,5 +1,6 @@
 #include "climbcover/export/write_plan.hpp"
 
+#include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/path_csv.hpp"
 #include "climbcover/export/path_ply.hpp"
 #include "climbcover/export/plan_png.hpp"
@@ -31,6 +32,7 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
     json_options.assets_path = rel.empty() ? fs::absolute(options.assets_dir).generic_string() : rel.generic_string();
     json_options.assets_grid_sha256 = sha256FileHex(options.assets_dir / "grid.json");
   }
+  json_options.expected = expectedSkinCoverage(assets, plan.waypoints, plan.sensor_width);
   const std::string json = planJsonText(assets.geometry, plan, json_options);
   const std::string png = planPng(assets, plan);
   const std::string ply = pathPly(plan);

@@ -11,6 +11,10 @@
 namespace climbcover {
 namespace {
 
+// Useless stretches shorter than this are driven through rather than cut:
+// a cut costs two connections, which are seldom shorter.
+constexpr int kMaxGap = 2;
+
 bool onObstacleBorder(const Traversability& t, CellIndex c) {
   const GridGeometry& g = t.geometry;
   for (int di = -1; di <= 1; ++di)
@@ -93,7 +97,8 @@ void cutPasses(const std::vector<CellIndex>& c, const std::vector<std::uint8_t>&
 double skinDistance(const GridAssets& a, CellIndex p, CellIndex q) {
   const GridGeometry& g = a.geometry;
   const double rp = a.radius[g.index(p)], rq = a.radius[g.index(q)];
-  return std::hypot(0.5 * (rp + rq) * g.dtheta * (p.i - q.i), g.dz * (p.j - q.j));
+  const double u = 0.5 * (rp + rq) * g.dtheta * (p.i - q.i), v = g.dz * (p.j - q.j);
+  return std::sqrt(u * u + v * v);
 }
 
 }  // namespace
@@ -119,6 +124,53 @@ std::vector<BorderPass> traceBorderPasses(const Traversability& t, int region, S
     for (std::size_t n = first; n < out.size(); ++n) fp.addRun(out[n].cells, scanned);
   }
   return out;
+}
+
+void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, std::vector<std::uint16_t>& scanned,
+                    const std::vector<std::uint8_t>& target, std::vector<BorderPass>& passes) {
+  const GridGeometry& g = t.geometry;
+  const double h = fp.width() / 2;
+  struct Candidate {
+    double d;
+    CellIndex f;
+  };
+  std::vector<Candidate> near;
+  for (int j = 0; j < g.j_max; ++j)
+    for (int i = 0; i < g.i_max; ++i) {
+      const std::size_t k = g.index(i, j);
+      if (!target[k] || scanned[k] || t.free[k]) continue;
+      const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
+      const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
+      near.clear();
+      for (int dj = -cols; dj <= cols; ++dj) {
+        const int jj = j + dj;
+        if (jj < 0 || jj >= g.j_max) continue;
+        for (int di = -rows; di <= rows; ++di) {
+          const int ii = g.wrapRow(i + di);
+          if (t.region[g.index(ii, jj)] != region) continue;
+          const double u = di * rm, v = dj * cm;
+          if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), {ii, jj}});
+        }
+      }
+      std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
+      bool placed = false;
+      for (const Candidate& c : near) {
+        for (int si = -1; si <= 1 && !placed; ++si)
+          for (int sj = -1; sj <= 1 && !placed; ++sj) {
+            const CellIndex n{c.f.i + si, c.f.j + sj};
+            if ((!si && !sj) || !g.inside(n.i, n.j) || t.region[g.index(n)] != region) continue;
+            bool hit = false;
+            fp.line(c.f, si, sj, [&](std::size_t q) { hit = hit || q == k; });
+            if (!hit) continue;
+            BorderPass p;
+            p.cells = {c.f, n};
+            fp.addRun(p.cells, scanned);
+            passes.push_back(std::move(p));
+            placed = true;
+          }
+        if (placed) break;
+      }
+    }
 }
 
 void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment>& segments,

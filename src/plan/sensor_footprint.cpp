@@ -26,6 +26,7 @@ SensorFootprint::SensorFootprint(const GridAssets& a, double width) : g_(a.geome
   detail::assignLarge(row_m_, g.cells(), 0.0);
   detail::assignLarge(col_m_, g.cells(), 0.0);
   detail::assignLarge(stamp_, g.cells(), std::uint32_t(0));
+  detail::assignLarge(arc_, g.cells(), 0.0);
   const auto rho = [&](int i, int j) { return double(a.radius[g.index(i, j)]); };
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
@@ -42,7 +43,11 @@ SensorFootprint::SensorFootprint(const GridAssets& a, double width) : g_(a.geome
         slope = after - r;
       else if (std::isfinite(r) && std::isfinite(before))
         slope = r - before;
-      col_m_[k] = std::hypot(g.dz, slope);
+      col_m_[k] = std::sqrt(g.dz * g.dz + slope * slope);
+      if (j > 0) {
+        const double step = std::isfinite(before) && std::isfinite(r) ? r - before : 0;
+        arc_[k] = arc_[k - 1] + std::sqrt(g.dz * g.dz + step * step);
+      }
     }
 }
 

@@ -1,6 +1,8 @@
 #include "sensor_stages.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "climbcover/plan/clearance.hpp"
 #include "large_buffer.hpp"
@@ -20,8 +22,10 @@ void sensorGrids(const GridAssets& a, Plan& p) {
   const GridGeometry& g = a.geometry;
   std::vector<std::uint8_t> b = traversabilityGrid(a);
   std::vector<std::uint8_t> free = clearanceFree(g, b, a.radius, p.clearance);
-  p.lattice = sensorLattice(a, b, p.sensor_width - p.overlap);
   p.grids = traversabilityFromFree(g, std::move(b), std::move(free), p.delta_j);
+  // Steps measured where segments run: the margin holds the radius jumps
+  // of wing roots and fairings, which border passes scan.
+  p.lattice = sensorLattice(a, p.grids.free, p.sensor_width - p.overlap);
   p.grids.clearance_m = p.clearance;
 }
 
@@ -42,6 +46,7 @@ void sensorSampling(const GridAssets& a, Plan& p, SensorFootprint& fp) {
       fp.addRun(cellsOf(s), scanned);
       p.segments.push_back(s);
     }
+  addReachPasses(t, p.start_region, fp, scanned, t.traversable, p.borders);
   sortSegments(p.segments);
 }
 
@@ -56,6 +61,10 @@ void sensorStatistics(const GridAssets& a, Plan& p, SensorFootprint& fp) {
     if (!p.grids.traversable[k]) continue;
     ++cells;
     if (scanned[k]) ++hit, scans += scanned[k];
+    else if (std::getenv("CC_DEBUG")) {
+      const CellIndex c = g.cell(k);
+      std::fprintf(stderr, "unscanned %d %d free=%d region=%d\n", c.i, c.j, int(p.grids.free[k]), p.grids.region[k]);
+    }
   }
   p.stats.model_traversable_cells = cells;
   p.stats.model_scanned_cells = hit;

@@ -15,6 +15,7 @@ namespace {
 
 PlannerSettings withDeltaJ(int dj, PlanOrder order = PlanOrder::areas) {
   PlannerSettings s;
+  s.spacing = PlanSpacing::paper;
   s.delta_j = dj;
   s.order = order;
   return s;
@@ -67,10 +68,26 @@ void expectValidPlan(const GridAssets& a, const Plan& p) {
     const bool mine = t.regionAt(p.segments[k].begin()) == p.start_region;
     EXPECT_EQ(listed[k], mine ? 1 : 2) << "segment " << k;
   }
+  // The border waypoints are the border passes, whole, in travel order.
+  std::vector<CellIndex> border;
+  for (const Waypoint& w : p.waypoints)
+    if (w.kind == WaypointKind::border) border.push_back(w.cell);
+  std::size_t nb = 0;
+  for (const RunRef& r : p.route) {
+    if (!r.border) continue;
+    for (CellIndex c : p.borders[std::size_t(r.index)].cells) {
+      ASSERT_LT(nb, border.size());
+      EXPECT_EQ(border[nb++], c);
+    }
+  }
+  EXPECT_EQ(nb, border.size());
+  EXPECT_EQ(p.stats.border_cells, border.size());
+  if (p.spacing == PlanSpacing::paper) EXPECT_TRUE(p.borders.empty());
   // Coverage (the definition), by brute force: every free cell of
   // the start's region is covered.
   std::vector<std::uint8_t> inspected(g.cells(), 0);
-  for (const Waypoint& w : inspect) inspected[g.index(w.cell)] = 1;
+  for (const Waypoint& w : p.waypoints)
+    if (w.kind != WaypointKind::connect) inspected[g.index(w.cell)] = 1;
   std::size_t free_cells = 0, covered_free = 0;
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
@@ -80,15 +97,35 @@ void expectValidPlan(const GridAssets& a, const Plan& p) {
         covered = covered || inspected[g.index(i, c)];
       ++free_cells;
       covered_free += covered;
-      if (t.regionAt({i, j}) == p.start_region) {
+      if (t.regionAt({i, j}) == p.start_region && p.spacing == PlanSpacing::paper) {
         EXPECT_TRUE(covered) << "free cell " << i << "," << j << " uncovered";
       }
     }
+  // --spacing sensor: every free cell of the start's region has a scanning
+  // waypoint within half the sensor's width on the skin (the footprints are
+  // that wide), by brute force over the waypoints.
+  if (p.spacing == PlanSpacing::sensor) {
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j) {
+        if (!t.isFree(i, j) || t.regionAt({i, j}) != p.start_region) continue;
+        bool near = false;
+        for (const Waypoint& w : p.waypoints) {
+          if (w.kind == WaypointKind::connect) continue;
+          const int rows = std::min(std::abs(w.cell.i - i), g.i_max - std::abs(w.cell.i - i));
+          const double u = a.radius[g.index(w.cell)] * g.dtheta * rows, v = g.dz * (w.cell.j - j);
+          if (u * u + v * v <= 0.25 * p.sensor_width * p.sensor_width + 1e-9) {
+            near = true;
+            break;
+          }
+        }
+        EXPECT_TRUE(near) << "free cell " << i << "," << j << " farther than half the sensor from any scan";
+      }
+  }
   EXPECT_EQ(p.stats.coverage.free_cells, free_cells);
   EXPECT_EQ(p.stats.coverage.covered_free_cells, covered_free);
   // Statistics add up.
   EXPECT_EQ(p.stats.inspection_cells, inspect.size());
-  EXPECT_EQ(p.stats.inspection_cells + p.stats.connecting_cells, p.waypoints.size());
+  EXPECT_EQ(p.stats.inspection_cells + p.stats.border_cells + p.stats.connecting_cells, p.waypoints.size());
   double length = 0;
   for (std::size_t k = 1; k < p.waypoints.size(); ++k)
     length += (p.waypoints[k].position - p.waypoints[k - 1].position).norm();
@@ -126,10 +163,37 @@ TEST(Planner, RandomGridsGiveFullCoverageOfTheReachableRegion) {
   EXPECT_GT(with_unreachable, 0) << "the random grids should include unreachable pockets";
 }
 
+TEST(Planner, SensorSpacingGivesValidPlansOnRandomGrids) {
+  int with_borders = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    const GridAssets a = randomAssets(seed, 30 + int(seed * 7 % 50), 40 + int(seed * 17 % 80), 3 + int(seed % 9));
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::string(name(order)));
+      PlannerSettings s;
+      s.order = order;
+      Plan p;
+      try {
+        p = plan(a, s);
+      } catch (const InputError&) {
+        continue;  // no free cell at this clearance
+      }
+      expectValidPlan(a, p);
+      with_borders += !p.borders.empty();
+    }
+  }
+  EXPECT_GT(with_borders, 20);
+}
+
+TEST(PlanSpacing, NamesRoundTrip) {
+  for (PlanSpacing s : {PlanSpacing::sensor, PlanSpacing::paper}) EXPECT_EQ(parsePlanSpacing(name(s)), s);
+  EXPECT_FALSE(parsePlanSpacing("dense").has_value());
+}
+
 TEST(Planner, CylinderHasExactLengthsAndOneBoustrophedonArea) {
   const double radius = 2.0, dz = 0.24;
   const GridAssets a = cylinder(40, 12, radius, dz);
   PlannerSettings s;
+  s.spacing = PlanSpacing::paper;
   s.sensor_width = 1.0;  // delta_j = floor(1.0 / 0.48) = 2
   const Plan p = plan(a, s);
   expectValidPlan(a, p);
@@ -280,6 +344,7 @@ TEST(Planner, SortingByAreasShortensThePath) {
 TEST(PlannerSettings, ValidationNamesTheOption) {
   const GridAssets a = cylinder(40, 30);  // dz = 0.24
   PlannerSettings s;
+  s.spacing = PlanSpacing::paper;
   s.sensor_width = 0.4;  // floor(0.4 / 0.48) = 0
   EXPECT_NE(messageOf([&] { plan(a, s); }).find("--sensor-width"), std::string::npos);
   s.sensor_width = -1;
@@ -308,4 +373,24 @@ TEST(PlannerSettings, ValidationNamesTheOption) {
   GridAssets none = a;
   for (auto& l : none.label) l = label::kHatch;
   EXPECT_NE(messageOf([&] { plan(none, withDeltaJ(1)); }).find("no free cell"), std::string::npos);
+
+  // --spacing sensor names its own options.
+  PlannerSettings sensor;
+  sensor.delta_j = 2;
+  EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--spacing paper"), std::string::npos);
+  sensor.delta_j.reset();
+  sensor.overlap = 0.8;  // as wide as the sensor
+  EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--overlap"), std::string::npos);
+  sensor.overlap = -0.1;
+  EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--overlap"), std::string::npos);
+  sensor.overlap = 0.05;
+  sensor.clearance = -1;
+  EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--clearance"), std::string::npos);
+  sensor.clearance = 0.3;
+  sensor.start = CellIndex{10, 11};  // beside the hatch of b: 0.24 m along the axis
+  EXPECT_NE(messageOf([&] { plan(b, sensor); }).find("--clearance"), std::string::npos);
+  sensor.start = CellIndex{11, 10};  // 0.31 m across (a 2 m radius, 40 rows): free
+  EXPECT_NO_THROW(plan(b, sensor));
+  sensor.start.reset();
+  EXPECT_NE(messageOf([&] { plan(none, sensor); }).find("--clearance"), std::string::npos);
 }

@@ -39,9 +39,10 @@ struct Case {
   int repetitions;
 };
 
-void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
+void planBench(benchmark::State& state, const Case* c, PlanOrder order, PlanSpacing spacing) {
   PlannerSettings s;
   s.order = order;
+  s.spacing = spacing;
   PlanTimings sum;
   std::size_t waypoints = 0;
   int delta_j = 0;
@@ -53,6 +54,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
     sum.ordering += p.timings.ordering;
     sum.connecting += p.timings.connecting;
     sum.projection += p.timings.projection;
+    sum.borders += p.timings.borders;
     waypoints = p.waypoints.size();
     delta_j = p.delta_j;
   }
@@ -62,6 +64,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
   state.counters["ordering_ms"] = C(sum.ordering, C::kAvgIterations);
   state.counters["connecting_ms"] = C(sum.connecting, C::kAvgIterations);
   state.counters["projection_ms"] = C(sum.projection, C::kAvgIterations);
+  state.counters["borders_ms"] = C(sum.borders, C::kAvgIterations);
   state.counters["cells"] = double(c->assets->geometry.cells());
   state.counters["waypoints"] = double(waypoints);
   state.counters["delta_j"] = delta_j;
@@ -173,11 +176,16 @@ int main(int argc, char** argv) {
         // one plan takes 15 s to 2 min: left out, the example sizes show the ratio.
         if (o == PlanOrder::none && big) continue;
         const int reps = c.repetitions;
-        benchmark::RegisterBenchmark(("plan_" + std::string(name(o)) + "/" + c.name).c_str(), planBench, &c, o)
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime()
-            ->MinTime(min_time)
-            ->Repetitions(reps);
+        // plan_areas / plan_none: the default (--spacing sensor, issue 13);
+        // plan_paper_*: --spacing paper, the paper's method as before.
+        for (PlanSpacing sp : {PlanSpacing::sensor, PlanSpacing::paper}) {
+          const std::string prefix = sp == PlanSpacing::paper ? "plan_paper_" : "plan_";
+          benchmark::RegisterBenchmark((prefix + std::string(name(o)) + "/" + c.name).c_str(), planBench, &c, o, sp)
+              ->Unit(benchmark::kMillisecond)
+              ->UseRealTime()
+              ->MinTime(min_time)
+              ->Repetitions(reps);
+        }
       }
       benchmark::RegisterBenchmark(("expansions/" + c.name).c_str(), expansionsBench, &c)
           ->Unit(benchmark::kMillisecond)

@@ -52,13 +52,21 @@ struct RunRef {
   bool operator==(const RunRef& o) const { return border == o.border && index == o.index; }
 };
 
-inline constexpr int kMaxGap = 4;
-
 // The border passes of free-space region `region`. `scanned` counts the scans
 // per cell so far (the sweep), and is updated with the passes' scans;
 // `target` marks the skin to scan (traversable cells).
 std::vector<BorderPass> traceBorderPasses(const Traversability& grids, int region, SensorFootprint& footprint,
                                           std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target);
+
+// Reach passes: for each target cell still unscanned that the robot may not
+// enter (within the clearance, or in a strip narrower than it), in sampling
+// order, the nearest free cell of `region` from which a two-cell pass (that
+// cell and an 8-neighbour, both free) puts the sensor line over it; the
+// pass is appended to `passes` and its scans to `scanned`. Cells no line
+// from the region reaches stay unscanned.
+void addReachPasses(const Traversability& grids, int region, SensorFootprint& footprint,
+                    std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target,
+                    std::vector<BorderPass>& passes);
 
 // Inserts every pass into `route` (segments only, in travel order, none
 // before route[0]) where it adds the least travel, and sets its area from

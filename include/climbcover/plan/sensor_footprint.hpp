@@ -8,7 +8,10 @@
 // travel, centred on the robot. Around a cell the skin is taken as flat with
 // the cell's own metric: rho dtheta metres per row, and per column the
 // meridian step sqrt(dz^2 + (d rho / d j)^2), which is longer than dz where
-// the skin is inclined to the axis (nose, tail cone, fairings). A cell is
+// the skin is inclined to the axis (nose, tail cone, fairings). A line along
+// the axis (a segment's) follows its row's meridian exactly: it covers the
+// columns whose skin distance along the row, sum of sqrt(dz^2 + (rho(j+1) -
+// rho(j))^2), is within width / 2. A cell is
 // scanned by a run (an inspection segment or a border pass) when its centre
 // lies under the line at one of the run's waypoints; the line there is
 // across the run's direction at that waypoint. Rows wrap across the seam
@@ -37,6 +40,9 @@ class SensorFootprint {
   // Calls visit(cell index) for each cell under the line at `at`, the robot
   // travelling towards `toward` (an 8-neighbour, or `at` itself for a run of
   // one cell: the line is then along the axis). A cell may be visited twice.
+  // A cell is under the line when the line crosses it and its centre lies
+  // within width / 2 of the robot along the line; axis-aligned travel takes
+  // that band of cells directly, without sampling.
   template <class Visit>
   void line(CellIndex at, int di, int dj, Visit&& visit) const;
 
@@ -51,6 +57,7 @@ class SensorFootprint {
   GridGeometry g_;
   double width_;
   std::vector<double> row_m_, col_m_;
+  std::vector<double> arc_;  // per row, the skin distance along the meridian from column 0
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
 };
@@ -59,12 +66,25 @@ template <class Visit>
 void SensorFootprint::line(CellIndex at, int di, int dj, Visit&& visit) const {
   const std::size_t k = g_.index(at);
   const double rm = row_m_[k], cm = col_m_[k];
-  // Travel direction in metres, then the line across it.
-  double tu = di * rm, tv = dj * cm;
-  if (di == 0 && dj == 0) tu = 1, tv = 0;
-  const double n = std::hypot(tu, tv);
-  const double nu = -tv / n, nv = tu / n;  // unit normal (metres across, metres along)
   const double half = width_ / 2;
+  if (dj == 0) {  // travel along i (every inspection segment): the line follows the meridian
+    const double* s = &arc_[k - std::size_t(at.j)];
+    const double here = s[at.j];
+    visit(k);
+    for (int j = at.j - 1; j >= 0 && here - s[j] <= half + 1e-9; --j) visit(k - std::size_t(at.j - j));
+    for (int j = at.j + 1; j < g_.j_max && s[j] - here <= half + 1e-9; ++j) visit(k + std::size_t(j - at.j));
+    return;
+  }
+  if (di == 0) {  // travel along j: the line is the row band, across the seam
+    const int m = int(std::floor(half / rm + 1e-9));
+    for (int i = at.i - m; i <= at.i + m; ++i) visit(g_.index(g_.wrapRow(i), at.j));
+    return;
+  }
+  // Travel direction in metres, then the line across it, sampled at half
+  // the smaller cell side so that no cell it crosses is skipped.
+  const double tu = di * rm, tv = dj * cm;
+  const double n = std::sqrt(tu * tu + tv * tv);
+  const double nu = -tv / n, nv = tu / n;  // unit normal (metres across, metres along)
   const double step = 0.5 * std::min(rm, cm);
   const int samples = int(std::ceil(half / step));
   for (int s = -samples; s <= samples; ++s) {
@@ -72,6 +92,9 @@ void SensorFootprint::line(CellIndex at, int di, int dj, Visit&& visit) const {
     const int i = at.i + int(std::lround(t * nu / rm));
     const int j = at.j + int(std::lround(t * nv / cm));
     if (j < 0 || j >= g_.j_max) continue;
+    // The cell's centre must lie within width / 2 along the line too.
+    const double along = (i - at.i) * rm * nu + (j - at.j) * cm * nv;
+    if (std::abs(along) > half + 1e-9) continue;
     visit(g_.index(g_.wrapRow(i), j));
   }
 }
