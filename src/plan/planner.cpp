@@ -129,8 +129,7 @@ std::optional<PlanSpacing> parsePlanSpacing(std::string_view text) {
 
 int resolveDeltaJ(const PlannerSettings& s, const GridGeometry& g) {
   checkGeometry(g);
-  if (s.spacing == PlanSpacing::sensor) {
-    if (s.delta_j) throw InputError("--delta-j", "sets the paper's spacing; it needs --spacing paper");
+  if (s.spacing == PlanSpacing::sensor && !s.delta_j) {
     if (!(s.sensor_width > 0) || !std::isfinite(s.sensor_width))
       throw InputError("--sensor-width " + number(s.sensor_width), "the sensor width must be a positive length in metres");
     if (!(s.overlap >= 0) || !(s.overlap < s.sensor_width))
@@ -205,7 +204,8 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   Plan p;
   p.order = settings.order;
   p.sensor_width = settings.sensor_width;
-  p.spacing = settings.spacing;
+  // --delta-j is the paper's parameter: giving it chooses the paper's spacing.
+  p.spacing = settings.delta_j ? PlanSpacing::paper : settings.spacing;
   p.overlap = settings.overlap;
   p.clearance = settings.clearance;
   p.delta_j = resolveDeltaJ(settings, g);

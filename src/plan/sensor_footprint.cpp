@@ -64,20 +64,4 @@ void SensorFootprint::addRun(const std::vector<CellIndex>& cells, std::vector<st
   }
 }
 
-std::size_t SensorFootprint::newCells(const std::vector<CellIndex>& cells, const std::vector<std::uint16_t>& count,
-                                      const std::vector<std::uint8_t>& mask) {
-  ++generation_;
-  std::size_t fresh = 0;
-  for (std::size_t n = 0; n < cells.size(); ++n) {
-    int di, dj;
-    direction(cells, n, di, dj);
-    line(cells[n], di, dj, [&](std::size_t k) {
-      if (stamp_[k] == generation_) return;
-      stamp_[k] = generation_;
-      fresh += mask[k] && count[k] == 0;
-    });
-  }
-  return fresh;
-}
-
 }  // namespace climbcover

@@ -376,8 +376,8 @@ TEST(PlannerSettings, ValidationNamesTheOption) {
 
   // --spacing sensor names its own options.
   PlannerSettings sensor;
-  sensor.delta_j = 2;
-  EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--spacing paper"), std::string::npos);
+  sensor.delta_j = 2;  // the paper's parameter: the paper's spacing
+  EXPECT_EQ(plan(a, sensor).spacing, PlanSpacing::paper);
   sensor.delta_j.reset();
   sensor.overlap = 0.8;  // as wide as the sensor
   EXPECT_NE(messageOf([&] { plan(a, sensor); }).find("--overlap"), std::string::npos);

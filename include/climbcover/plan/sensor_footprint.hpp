@@ -49,9 +49,6 @@ class SensorFootprint {
   // Scans of one run (its cells in travel order) added to `count` (one per
   // cell per run, whatever the number of waypoints over it).
   void addRun(const std::vector<CellIndex>& cells, std::vector<std::uint16_t>& count);
-  // Number of cells of `mask` that the run would scan for the first time.
-  std::size_t newCells(const std::vector<CellIndex>& cells, const std::vector<std::uint16_t>& count,
-                       const std::vector<std::uint8_t>& mask);
 
  private:
   GridGeometry g_;
