@@ -14,7 +14,7 @@ TEST(PlanJson, HoldsTheStatisticsInOrder) {
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
-  const std::vector<std::string> expected = {"format", "version", "order", "delta_j", "sensor_width", "start", "areas",
+  const std::vector<std::string> expected = {"format", "version", "order", "delta_j", "sensor_width", "spacing", "start", "areas",
                                              "segments", "inspection_cells", "connecting_cells",
                                              "inspection_length_m", "connecting_length_m", "path_length_m",
                                              "coverage", "unreachable_cells", "unreachable_segments"};
@@ -60,7 +60,27 @@ TEST(PlanJson, TimingsOnlyWhenAsked) {
   ASSERT_TRUE(j.contains("timings_ms"));
   std::vector<std::string> keys;
   for (auto it = j["timings_ms"].begin(); it != j["timings_ms"].end(); ++it) keys.push_back(it.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "total"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "borders",
+                                            "total"}));
   EXPECT_EQ(j["timings_ms"]["total"].get<double>(), p.timings.total);
   EXPECT_GE(p.timings.total, p.timings.connecting);
+}
+
+TEST(PlanJson, SensorSpacingWritesItsSettingsPassesAndExpectedCoverage) {
+  const GridAssets a = exportAssets();
+  const Plan p = plan(a, PlannerSettings{});  // the default: --spacing sensor
+  io::PlanJsonOptions o;
+  o.expected = io::expectedSkinCoverage(a, p.waypoints, p.sensor_width);
+  const nlohmann::ordered_json j = io::planJson(a.geometry, p, o);
+  EXPECT_EQ(j["spacing"], "sensor");
+  EXPECT_EQ(j["overlap"].get<double>(), 0.05);
+  EXPECT_EQ(j["clearance"].get<double>(), 0.3);
+  EXPECT_EQ(j["border_passes"], p.borders.size());
+  EXPECT_EQ(j["border_length_m"].get<double>(), p.stats.border_length_m);
+  const auto& e = j["expected_skin_coverage"];
+  EXPECT_EQ(e["scanned_share"].get<double>(), o.expected->scanned_share);
+  EXPECT_GT(e["scanned_share"].get<double>(), 0.8);  // the fixture holds an unreachable pocket
+  EXPECT_LE(e["scanned_share"].get<double>(), 1.0);
+  EXPECT_GE(e["mean_multiplicity"].get<double>(), 1.0);
+  EXPECT_NEAR(e["scanned_area_m2"].get<double>(), e["skin_area_m2"].get<double>() * e["scanned_share"].get<double>(), 1e-6);
 }

@@ -108,16 +108,18 @@ void expectValidPlan(const GridAssets& a, const Plan& p) {
     for (int i = 0; i < g.i_max; ++i)
       for (int j = 0; j < g.j_max; ++j) {
         if (!t.isFree(i, j) || t.regionAt({i, j}) != p.start_region) continue;
+        // Scanning waypoints can only be this near within a window of
+        // rows and columns; look there (every cell of it, around the ring).
+        const double rho = a.radius[g.index(i, j)], half = 0.5 * p.sensor_width;
+        const int rows = std::min(g.i_max / 2, int(std::ceil(half / (rho * g.dtheta)))), cols = int(std::ceil(half / g.dz));
         bool near = false;
-        for (const Waypoint& w : p.waypoints) {
-          if (w.kind == WaypointKind::connect) continue;
-          const int rows = std::min(std::abs(w.cell.i - i), g.i_max - std::abs(w.cell.i - i));
-          const double u = a.radius[g.index(w.cell)] * g.dtheta * rows, v = g.dz * (w.cell.j - j);
-          if (u * u + v * v <= 0.25 * p.sensor_width * p.sensor_width + 1e-9) {
-            near = true;
-            break;
+        for (int di = -rows; di <= rows && !near; ++di)
+          for (int dj = -cols; dj <= cols && !near; ++dj) {
+            const int wi = g.wrapRow(i + di), wj = j + dj;
+            if (wj < 0 || wj >= g.j_max || !inspected[g.index(wi, wj)]) continue;
+            const double u = a.radius[g.index(wi, wj)] * g.dtheta * std::abs(di), v = g.dz * dj;
+            near = u * u + v * v <= half * half + 1e-9;
           }
-        }
         EXPECT_TRUE(near) << "free cell " << i << "," << j << " farther than half the sensor from any scan";
       }
   }
