@@ -11,8 +11,11 @@ add_executable(climbcover
   track_cmd.cpp
   known_leaks.cpp
   render_cmd.cpp
+  export_cmd.cpp
 )
 target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
 target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(climbcover PRIVATE CLIMBCOVER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# export --ros loads the bag writer module at run time; build it with the executable.
+add_dependencies(climbcover climbcover_rosbag)

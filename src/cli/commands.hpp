@@ -23,6 +23,7 @@ void addDemo(CLI::App& app, Output& out);
 void addLabels(CLI::App& app, Output& out);  // labels export / import
 void addTrack(CLI::App& app, Output& out);   // track_cmd.cpp: the path-following simulation
 void addRender(CLI::App& app, Output& out);  // render_cmd.cpp: the paper's figures as PNGs
+void addExport(CLI::App& app, Output& out);  // export_cmd.cpp: ROS bag and glTF scene
 // Commands added by later stages register here too (one line each in main.cpp).
 
 }  // namespace climbcover::cli

@@ -10,6 +10,8 @@
 
 #include "climbcover/cloud/cloud_io.hpp"
 #include "climbcover/core/error.hpp"
+#include "climbcover/export/gltf_scene.hpp"
+#include "climbcover/export/scene_builder.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
@@ -65,6 +67,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
     io::PlanOutputOptions po;
     po.assets_dir = dir / "assets";
     io::writePlan(target, prepared.assets.grid, p, po);
+    if (order == PlanOrder::areas)  // the 3D scene for any viewer (export --gltf)
+      io::writeFileAtomic(target / io::kPlanGlbFile,
+                          io::gltfBinary(io::buildScene(prepared.assets.grid, p), std::string("climbcover ") + CLIMBCOVER_VERSION));
     rows.push_back({order == PlanOrder::areas ? "with sorting by areas" : "without sorting by areas", p.stats});
     plans.push_back(p);
   }
@@ -87,7 +92,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::printf("ratio areas/none: path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-none, %s/render (figures)\n",
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json, plan.glb), %s/plan-none, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }
 

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   cli::addLabels(app, out);
   cli::addTrack(app, out);
   cli::addRender(app, out);
+  cli::addExport(app, out);
 
   try {
     app.parse(argc, argv);

@@ -9,7 +9,28 @@ add_library(climbcover_export STATIC
   write_plan.cpp
   plan_folder.cpp
   poses_csv.cpp
+  scene_builder.cpp
+  gltf_scene.cpp
+  ros_bag.cpp
+  coverage_json.cpp
 )
+find_package(TinyGLTF REQUIRED)
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE climbcover_track opencv_core opencv_imgproc opencv_imgcodecs TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+# ros_bag.cpp looks for the module here when it is not beside the executable.
+target_compile_definitions(climbcover_export PRIVATE CLIMBCOVER_MODULE_DIR="${PROJECT_BINARY_DIR}")
+
+# The ROS bag writer, a module loaded with dlopen by `export --ros` only:
+# librosbag maps some 25 shared libraries (boost, Python, console_bridge, ...)
+# that no other command should pay for at start-up. It sees the Scene
+# header alone (plain data), not climbcover's libraries. Debian's rosbag
+# headers include the ROS 2 layout of pluginlib and class_loader.
+add_library(climbcover_rosbag MODULE rosbag/ros_bag_module.cpp)
+set_target_properties(climbcover_rosbag PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                                                   CXX_VISIBILITY_PRESET hidden)
+target_include_directories(climbcover_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/include
+  /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
+  /usr/include/ament_index_cpp)
+target_link_libraries(climbcover_rosbag PRIVATE Eigen3::Eigen rosbag_storage roscpp_serialization rostime
+                                                console_bridge boost_filesystem)

@@ -13,7 +13,7 @@ namespace climbcover::io {
 const FolderKind& planFolderKind() {
   static const FolderKind kind{"a plan folder",
                                {kPathCsvFile, kPlanJsonFile, kPlanPngFile, kPathPlyFile, kPosesCsvFile,
-                                track::kTrackCsvFile, track::kTrackJsonFile}};
+                                track::kTrackCsvFile, track::kTrackJsonFile, kPlanGlbFile, kPlanBagFile}};
   return kind;
 }
 

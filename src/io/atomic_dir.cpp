@@ -214,10 +214,14 @@ void writeFile(const fs::path& file, const std::string& data) {
 }
 
 void writeFileAtomic(const fs::path& file, const std::string& data) {
+  writeFileAtomicWith(file, [&](const fs::path& tmp) { writeFile(tmp, data); });
+}
+
+void writeFileAtomicWith(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   cleanStale(file);
   const fs::path tmp = siblingTemp(file, "tmp");
   try {
-    writeFile(tmp, data);
+    write(tmp);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

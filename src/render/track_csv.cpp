@@ -44,6 +44,8 @@ Track parseTrackCsv(const std::string& text, const std::string& source) {
     s.theta = number(f[1], source, n, 1);
     s.axial = number(f[2], source, n, 2);
     s.position = {number(f[4], source, n, 4), number(f[5], source, n, 5), number(f[6], source, n, 6)};
+    s.orientation = Eigen::Quaterniond(number(f[10], source, n, 10), number(f[7], source, n, 7),
+                                       number(f[8], source, n, 8), number(f[9], source, n, 9));
     t.samples.push_back(s);
   }
   return t;

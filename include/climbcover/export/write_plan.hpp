@@ -23,9 +23,13 @@ inline constexpr const char* kPathCsvFile = "path.csv";
 inline constexpr const char* kPlanJsonFile = "plan.json";
 inline constexpr const char* kPlanPngFile = "plan.png";
 inline constexpr const char* kPathPlyFile = "path.ply";
+// What `export` writes when asked to put its files into the plan folder
+// (demo writes plan.glb there).
+inline constexpr const char* kPlanGlbFile = "plan.glb";
+inline constexpr const char* kPlanBagFile = "plan.bag";
 
-// The files of a plan folder: the five above, poses.csv and track's
-// track.csv and track.json.
+// The files of a plan folder: the five above, poses.csv, track's
+// track.csv and track.json, and export's plan.glb and plan.bag.
 const FolderKind& planFolderKind();
 
 // Encodes everything in memory, then writes the folder. Throws InputError

@@ -61,6 +61,11 @@ class AtomicDir {
 // Writes `data` to `file` through a temporary file in the same folder,
 // fsynced and renamed into place. Throws InputError naming `file` on failure.
 void writeFileAtomic(const std::filesystem::path& file, const std::string& data);
+// The same for a writer that insists on a file name of its own (rosbag):
+// `write` fills the temporary sibling it is given, which is then renamed
+// into place; on any throw the sibling is removed and `file` is untouched.
+void writeFileAtomicWith(const std::filesystem::path& file,
+                         const std::function<void(const std::filesystem::path& tmp)>& write);
 // Writes `data` to `file` (no rename), checking every write. For files inside
 // an AtomicDir. Throws InputError naming `file` on failure (e.g. disk full).
 void writeFile(const std::filesystem::path& file, const std::string& data);

@@ -2,9 +2,10 @@
 // (PLAN_DIR/track.csv), parsed from its text. Header, exactly:
 //   time_s,theta,axial,psi,x,y,z,qx,qy,qz,qw,waypoint
 // theta in radians and axial in metres in the grid's convention, one row per
-// simulation step. Only what the figures draw is kept.
+// simulation step. What the figures draw and the ROS bag replays is kept.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ inline constexpr const char* kTrackHeader = "time_s,theta,axial,psi,x,y,z,qx,qy,
 struct TrackSample {
   double time_s = 0, theta = 0, axial = 0;
   Eigen::Vector3d position{0, 0, 0};
+  Eigen::Quaterniond orientation{1, 0, 0, 0};  // qx, qy, qz, qw as written (body to mesh)
 };
 
 struct Track {
