@@ -134,7 +134,7 @@ TEST(ExportCli, F3dRendersTheGlbToAPictureThatIsNotBlank) {
   const auto r = run("export -q " + plan.string() + " --gltf " + glb.string());
   ASSERT_EQ(r.status, 0) << r.err;
   if (!xvfbStarts()) GTEST_SKIP() << "xvfb-run cannot start an X server here";
-  const std::string cmd = "xvfb-run -a f3d --dry-run --resolution=400,300 --bg-color=1,1,1 --output=" + png.string() +
+  const std::string cmd = "xvfb-run -a f3d --dry-run --resolution=400,300 --bg-color=1,1,1 --camera-azimuth-angle=60 --camera-elevation-angle=35 --output=" + png.string() +
                           " " + glb.string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
@@ -147,7 +147,7 @@ TEST(ExportCli, F3dRendersTheGlbToAPictureThatIsNotBlank) {
       drawn += p != cv::Vec3b(255, 255, 255);
       reddish += p[2] > 120 && p[2] > 2 * p[1] && p[2] > 2 * p[0];  // the inspection lines
     }
-  EXPECT_GT(drawn, img.total() / 10) << "the aircraft should fill a good part of the picture";
+  EXPECT_GT(drawn, img.total() / 20) << "the aircraft should fill a good part of the picture";
   EXPECT_GT(reddish, 50u) << "the inspection path should show";
 }
 

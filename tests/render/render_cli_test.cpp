@@ -141,3 +141,14 @@ TEST_F(RenderCli, BadInputExitsTwoNamingTheFileAndKeepsTheOutput) {
     EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1) << args;
   }
 }
+
+// demo's 3D scene (plan/plan.glb) is the one `export --gltf` makes from the
+// plan folder it wrote: the same bytes from the in-memory plan and from the
+// files read back.
+TEST_F(RenderCli, DemoPlanGlbIsWhatExportWritesByteForByte) {
+  ASSERT_TRUE(fs::is_regular_file(demo_ / "plan" / "plan.glb"));
+  const fs::path glb = scratch() / "exported.glb";
+  const Result r = run("export -q " + (demo_ / "plan").string() + " --gltf " + glb.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(slurp(glb) == slurp(demo_ / "plan" / "plan.glb"));
+}
