@@ -10,11 +10,12 @@
 // written once, latched, at kBagStartTime; the track at kBagStartTime plus
 // its simulated time, so `rosbag play` replays the mission at its own pace.
 //
-// librosbag drags in boost, Python and two dozen other libraries, so the
-// writer lives in a module (climbcover_rosbag.so, src/export/rosbag/) that
-// only `export --ros` loads: no other command maps them.
+// librosbag maps 15 shared libraries more than climbcover (Python among
+// them), so the writer is a plugin (io/plugin.hpp), climbcover-rosbag.so
+// (src/export/rosbag/), that only `export --ros` loads.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 
 #include "climbcover/export/scene.hpp"
@@ -22,13 +23,20 @@
 namespace climbcover::io {
 
 inline constexpr double kBagStartTime = 1.0;  // s since the epoch; 0 is "no time" to ROS
-inline constexpr const char* kRosBagModule = "climbcover_rosbag.so";
-inline constexpr const char* kRosBagEntry = "climbcover_write_ros_bag";
-// The module's entry point: 0 on success, else 1 with a message in `error`.
-using RosBagEntry = int (*)(const Scene* scene, const char* file, char* error, std::size_t error_size);
+inline constexpr const char* kRosBagPluginFile = "climbcover-rosbag.so";
+inline constexpr const char* kRosBagPluginEntry = "climbcover_rosbag_plugin";
+
+// The plugin's table. write_bag returns 0, or 1 with rosbag's message in
+// `error`: the plugin's symbols are hidden, so no exception type of ours
+// crosses the boundary.
+struct RosBagPluginTable {
+  static constexpr std::uint32_t kAbi = 1;
+  std::uint32_t abi;
+  int (*write_bag)(const Scene& scene, const char* file, char* error, std::size_t error_size);
+};
 
 // Writes `file` (directly: callers write to a temporary sibling and rename).
-// Throws std::runtime_error when the module cannot be loaded, InputError
+// Throws io::PluginError when the plugin cannot be loaded, InputError
 // naming the file when rosbag cannot write it.
 void writeRosBag(const Scene& scene, const std::filesystem::path& file);
 

@@ -1,6 +1,6 @@
-// climbcover_rosbag.so: the only code that includes ROS headers. Loaded by
-// io::writeRosBag (ros_bag.cpp) with dlopen, so that librosbag and its
-// dependencies are mapped by `export --ros` alone. See ros_bag.hpp.
+// climbcover-rosbag.so: the only code that includes ROS headers. A plugin
+// (io/plugin.hpp) loaded by io::writeRosBag (ros_bag.cpp), so that librosbag
+// and its dependencies are mapped by `export --ros` alone. See ros_bag.hpp.
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
@@ -11,6 +11,7 @@
 #include <exception>
 
 #include "climbcover/export/ros_bag.hpp"
+#include "climbcover/io/plugin.hpp"
 
 namespace {
 using namespace climbcover::io;
@@ -149,10 +150,10 @@ void write(const Scene& s, const char* file) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int climbcover_write_ros_bag(const Scene* scene, const char* file,
-                                                                                char* error, std::size_t error_size) {
+namespace {
+int writeBag(const Scene& scene, const char* file, char* error, std::size_t error_size) {
   try {
-    write(*scene, file);
+    write(scene, file);
     return 0;
   } catch (const std::exception& e) {
     std::snprintf(error, error_size, "%s", e.what());
@@ -161,3 +162,8 @@ extern "C" __attribute__((visibility("default"))) int climbcover_write_ros_bag(c
   }
   return 1;
 }
+
+const RosBagPluginTable table{RosBagPluginTable::kAbi, &writeBag};
+}  // namespace
+
+CLIMBCOVER_PLUGIN_ENTRY(climbcover_rosbag_plugin, table)
