@@ -88,7 +88,7 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
 // Issue 16: librosbag (and the Python it links) only for `export --ros`.
 TEST_F(LazyLoad, ExportRosMapsRosbagThroughThePlugin) {
   const std::string plan = (dir() / "plan-ros").string();
-  ASSERT_EQ(climbcover::test::run("plan -q " + assets() + " -o " + plan).status, 0);
+  ASSERT_EQ(climbcover::test::run("plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
   const std::string m = mapsOf("export " + plan + " --ros " + (dir() / "plan.bag").string());
   EXPECT_TRUE(maps(m, "climbcover-rosbag.so"));
   EXPECT_TRUE(maps(m, "librosbag_storage"));
