@@ -52,8 +52,8 @@ io::SceneInputs sceneInputs(const io::PlanFolder& plan, const Output& out) {
   }
   const fs::path coverage_file = plan.plan_dir / io::kCoverageJsonFile;
   if (fs::exists(coverage_file, ec)) {
-    in.unscanned = io::readUnscannedCells(io::readFile(coverage_file), coverage_file.string(), plan.assets.geometry);
-    out.progress("export: " + std::to_string(in.unscanned.size()) + " unscanned cells from " + coverage_file.string());
+    in.unscanned = io::readUnscannedPatches(io::readFile(coverage_file), coverage_file.string(), plan.assets.geometry);
+    out.progress("export: " + std::to_string(in.unscanned.size()) + " unscanned patches from " + coverage_file.string());
   }
   return in;
 }

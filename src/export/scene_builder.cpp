@@ -39,6 +39,41 @@ std::vector<ScenePolyline> passes(const GridAssets& assets, const std::vector<Wa
   return out;
 }
 
+// One disc (a fan of kDiscSides triangles) of each patch's area.
+constexpr int kDiscSides = 24;
+SceneMesh patchDiscs(const GridAssets& assets, const std::vector<UnscannedPatchMark>& patches) {
+  SceneMesh mesh;
+  mesh.parts = {{"unscanned", kUnscannedColour}};
+  for (const UnscannedPatchMark& p : patches) {
+    const GridGeometry& g = assets.geometry;
+    const float r = assets.radius[g.index(p.cell.i, p.cell.j)];
+    Eigen::Vector3d n = assets.normalAt(p.cell.i, p.cell.j);
+    if (!(n.allFinite() && n.norm() > 1e-9)) n = assets.frame.radial(p.theta);
+    n.normalize();
+    const double rho = std::isfinite(r) ? double(r) : 0.0;
+    const Eigen::Vector3d centre = assets.frame.toCartesian(rho, p.theta, p.axial) + kSceneLift * n;
+    // Tangent axes: the axis direction made orthogonal to n, and n x it.
+    Eigen::Vector3d u = assets.frame.ez() - assets.frame.ez().dot(n) * n;
+    if (u.norm() < 1e-9) u = assets.frame.ex();
+    u.normalize();
+    const Eigen::Vector3d v = n.cross(u);
+    const double radius = std::sqrt(p.area_m2 / M_PI);
+    const auto first = std::uint32_t(mesh.vertices.size());
+    mesh.vertices.push_back(centre);
+    mesh.normals.push_back(n);
+    for (int k = 0; k < kDiscSides; ++k) {
+      const double a = 2 * M_PI * k / kDiscSides;
+      mesh.vertices.push_back(centre + radius * (std::cos(a) * u + std::sin(a) * v));
+      mesh.normals.push_back(n);
+    }
+    for (int k = 0; k < kDiscSides; ++k) {  // counter-clockwise about n: u, then v = n x u
+      mesh.triangles.push_back({first, first + 1 + std::uint32_t(k), first + 1 + std::uint32_t((k + 1) % kDiscSides)});
+      mesh.triangle_part.push_back(0);
+    }
+  }
+  return mesh;
+}
+
 }  // namespace
 
 SceneColour passColour(const std::string& kind) {
@@ -127,9 +162,7 @@ Scene buildScene(const GridAssets& assets, const Plan& plan, const SceneInputs& 
   for (LabelId l : cell_label) cell_part.push_back(part_of_label[l]);
   s.skin = cellMesh(assets, cells, cell_part, std::move(parts), 0);
 
-  if (!inputs.unscanned.empty())
-    s.unscanned = cellMesh(assets, inputs.unscanned, std::vector<std::uint16_t>(inputs.unscanned.size(), 0),
-                           {{"unscanned", kUnscannedColour}}, kSceneLift);
+  if (!inputs.unscanned.empty()) s.unscanned = patchDiscs(assets, inputs.unscanned);
   s.track = inputs.track;
   return s;
 }

@@ -153,15 +153,17 @@ TEST(ExportCli, F3dRendersTheGlbToAPictureThatIsNotBlank) {
 
 TEST(ExportCli, CoverageResultAddsTheUnscannedPatches) {
   const fs::path plan = planDir(), bag = base() / "c.bag", glb = base() / "c.glb";
-  // A hand-made result: two patches, three cells, one repeated.
-  io::writeFileAtomic(plan / "coverage.json",
-                      R"({"unscanned_patches": [{"cells": [[3, 4], [3, 5]]}, {"cells": [[3, 5], [30, 30]]}]})");
+  // A result in the shape `climbcover coverage` writes: two patches.
+  io::writeFileAtomic(plan / "coverage.json", R"({"format": "climbcover-coverage", "version": 1, "sensor_on": {
+      "unscanned_patches": 2, "patches": [
+        {"area_m2": 0.3, "theta": -2.6, "axial": 1.0, "cell": [3, 4], "nearest_obstacle": "window"},
+        {"area_m2": 0.1, "theta": 0.8, "axial": 7.3, "cell": [30, 30], "nearest_obstacle": "hatch"}]}})");
   const auto r = run("export -q " + plan.string() + " --ros " + bag.string() + " --gltf " + glb.string());
   fs::remove(plan / "coverage.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = readBag(bag);
   EXPECT_EQ(j["topics"]["/climbcover/unscanned"]["type"], "visualization_msgs/Marker");
-  EXPECT_EQ(j["unscanned"]["points"], 3 * 6);
+  EXPECT_EQ(j["unscanned"]["points"], 2 * 24 * 3);  // two discs of 24 triangles
   const std::string b = slurp(glb);
   EXPECT_NE(b.find("\"unscanned\""), std::string::npos);
 }
@@ -192,7 +194,8 @@ TEST(ExportCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   // A broken coverage result is named, and an earlier export is left as it was.
   ASSERT_EQ(run("export -q " + plan.string() + " --gltf " + glb).status, 0);
   const std::string before = slurp(glb);
-  io::writeFileAtomic(plan / "coverage.json", R"({"unscanned_patches": [{"cells": [[99, 0]]}]})");
+  io::writeFileAtomic(plan / "coverage.json", R"({"format": "climbcover-coverage", "sensor_on": {"patches": [
+      {"area_m2": 1, "theta": 0, "axial": 0, "cell": [99, 0]}]}})");
   const auto r = run("export " + plan.string() + " --gltf " + glb);
   fs::remove(plan / "coverage.json");
   EXPECT_EQ(r.status, 2);

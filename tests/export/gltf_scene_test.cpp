@@ -111,7 +111,7 @@ std::string exportGlb(const GridAssets& a, const io::SceneInputs& in = {}) {
 TEST(GltfScene, ContainerAndJsonChunkHoldTheSpecificationsRequiredFields) {
   const GridAssets a = exportAssets();
   io::SceneInputs in;
-  in.unscanned = {{5, 5}, {5, 6}};
+  in.unscanned = {{0.2, a.geometry.theta(5), a.geometry.axial(5), {5, 5}}};
   const std::string glb = exportGlb(a, in);
   const Glb g = parseGlb(glb);
   checkRequiredFields(g);

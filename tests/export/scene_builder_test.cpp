@@ -114,18 +114,33 @@ TEST(SceneBuilder, PosesAreTheWaypointPosesAndTheMarkersTheEnds) {
   EXPECT_TRUE(s.track.empty());
 }
 
-TEST(SceneBuilder, UnscannedCellsBecomeARedMeshAboveTheSkin) {
+TEST(SceneBuilder, UnscannedPatchesBecomeRedDiscsOfTheirAreaOnTheSkin) {
   const GridAssets a = exportAssets();
   io::SceneInputs in;
-  in.unscanned = {{3, 4}, {3, 5}, {47, 0}};  // the last one touches the seam
+  const GridGeometry& g = a.geometry;
+  in.unscanned = {{0.3, g.theta(3), g.axial(4), {3, 4}}, {0.05, g.theta(47), g.axial(0), {47, 0}}};
   const io::Scene s = io::buildScene(a, exportPlan(a), in);
-  EXPECT_EQ(s.unscanned.triangles.size(), 6u);
   ASSERT_EQ(s.unscanned.parts.size(), 1u);
   EXPECT_EQ(s.unscanned.parts[0].colour, io::kUnscannedColour);
-  EXPECT_EQ(s.unscanned.vertices.size(), 4u + 2u + 4u);  // two cells share an edge
-  for (const auto& v : s.unscanned.vertices) {
-    const Eigen::Vector3d d = v - a.frame.origin();
-    EXPECT_NEAR((d - d.dot(a.frame.ez()) * a.frame.ez()).norm(), 2.5 + io::kSceneLift, 1e-6);
+  ASSERT_EQ(s.unscanned.triangles.size(), 2u * 24u);
+  // Each disc: its area (the 24-gon's, within 1.2 %), centred on the skin
+  // at the centroid, lifted, facing out.
+  for (std::size_t d = 0; d < 2; ++d) {
+    double area = 0;
+    Eigen::Vector3d normal(0, 0, 0);
+    for (std::size_t k = 24 * d; k < 24 * (d + 1); ++k) {
+      const auto& t = s.unscanned.triangles[k];
+      const Eigen::Vector3d c = (s.unscanned.vertices[t[1]] - s.unscanned.vertices[t[0]])
+                                    .cross(s.unscanned.vertices[t[2]] - s.unscanned.vertices[t[0]]);
+      area += c.norm() / 2;
+      normal += c;
+    }
+    const io::UnscannedPatchMark& p = in.unscanned[d];
+    EXPECT_NEAR(area, p.area_m2, 0.012 * p.area_m2);
+    const Eigen::Vector3d centre = s.unscanned.vertices[25 * d];
+    const Eigen::Vector3d on_skin = a.frame.toCartesian(2.5 + io::kSceneLift, p.theta, p.axial);
+    EXPECT_NEAR((centre - on_skin).norm(), 0, 1e-9);
+    EXPECT_GT(normal.normalized().dot(a.frame.radial(p.theta)), 0.999);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "climbcover/core/grid.hpp"
+#include "climbcover/export/coverage_json.hpp"
 #include "climbcover/export/scene.hpp"
 #include "climbcover/plan/planner.hpp"
 
@@ -14,14 +15,16 @@ namespace climbcover::io {
 
 struct SceneInputs {
   std::vector<TimedPose> track;        // track.csv's poses, when present
-  std::vector<CellIndex> unscanned;    // cells of the coverage result's unscanned patches
+  std::vector<UnscannedPatchMark> unscanned;  // the coverage result's patches, when present
 };
 
+// An unscanned patch is drawn as a disc of its area, centred on its centroid
+// on the skin (the radius of its cell), in the tangent plane there: the
+// coverage result gives where and how much, not the outline.
 Scene buildScene(const GridAssets& assets, const Plan& plan, const SceneInputs& inputs = {});
 
 // The quads of `cells` (two triangles each, outward), as one mesh with the
-// parts `part_of(cell)` chooses, lifted `lift` metres along the normals.
-// Shared by the skin and the unscanned patches.
+// parts `cell_part` gives, lifted `lift` metres along the normals.
 SceneMesh cellMesh(const GridAssets& assets, const std::vector<CellIndex>& cells,
                    const std::vector<std::uint16_t>& cell_part, std::vector<ScenePart> parts, double lift);
 
