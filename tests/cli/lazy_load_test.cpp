@@ -68,7 +68,7 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
   const std::string commands[] = {
       "--version",
       "info " + assets(),
-      "plan -q " + assets() + " -o " + plan,
+      "plan -q --delta-j 1 " + assets() + " -o " + plan,
       "labels export " + assets() + " -o " + (dir() / "labels.png").string(),
       "track -q " + plan,
       "labels import " + assets() + " " + (dir() / "labels.png").string(),
