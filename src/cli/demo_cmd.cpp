@@ -13,6 +13,8 @@
 #include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/expected_coverage.hpp"
+#include "climbcover/export/gltf_scene.hpp"
+#include "climbcover/export/scene_builder.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
@@ -84,6 +86,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
     io::PlanOutputOptions po;
     po.assets_dir = dir / "assets";
     io::writePlan(target, prepared.assets.grid, p, po);
+    if (std::string(v.folder) == "plan")  // the 3D scene for any viewer (export --gltf)
+      io::writeFileAtomic(target / io::kPlanGlbFile,
+                          io::gltfBinary(io::buildScene(prepared.assets.grid, p), std::string("climbcover ") + CLIMBCOVER_VERSION));
     rows.push_back({v.name, p.stats, io::expectedSkinCoverage(prepared.assets.grid, p.waypoints, p.sensor_width)});
     plans.push_back(p);
   }
@@ -124,7 +129,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   std::printf("skin coverage of demo/plan, measured on the mesh: %.2f%% of %.1f m2 scanned, mean passes %.2f (sensor always on: %.2f%%, %.2f)\n",
               100 * on.scanned_share, on.skin_area_m2, on.mean_passes_scanned,
               100 * skin.report.always_on.summary.scanned_share, skin.report.always_on.summary.mean_passes_scanned);
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json), %s/plan-paper, "
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json, plan.glb), %s/plan-paper, "
               "%s/plan-none, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str(),
               dir.string().c_str());

@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   cli::addTrack(app, out);
   cli::addRender(app, out);
   cli::addCoverage(app, out);
+  cli::addExport(app, out);
 
   try {
     app.parse(argc, argv);

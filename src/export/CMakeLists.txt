@@ -10,7 +10,24 @@ add_library(climbcover_export STATIC
   plan_folder.cpp
   poses_csv.cpp
   expected_coverage.cpp
+  scene_builder.cpp
+  gltf_scene.cpp
+  ros_bag.cpp
+  coverage_json.cpp
 )
+find_package(TinyGLTF REQUIRED)
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc climbcover_image_codec)
+  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc climbcover_image_codec TinyGLTF::TinyGLTF)
+
+# The ROS bag writer, a plugin (io/plugin.hpp) loaded by `export --ros` only:
+# librosbag maps 15 shared libraries more than the binary (Python,
+# console_bridge, class_loader, ...) that no other command should pay for at
+# start-up. It sees the Scene header alone (plain data), not climbcover's
+# libraries. Debian's rosbag headers include the ROS 2 layout of pluginlib
+# and class_loader.
+climbcover_plugin(climbcover-rosbag SOURCES rosbag/ros_bag_module.cpp
+  LIBS Eigen3::Eigen rosbag_storage roscpp_serialization rostime console_bridge boost_filesystem)
+target_include_directories(climbcover-rosbag PRIVATE ${PROJECT_SOURCE_DIR}/include
+  /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
+  /usr/include/ament_index_cpp)

@@ -258,10 +258,22 @@ void writeFileImpl(const fs::path& file, const std::string& data, bool sync) {
 void writeFile(const fs::path& file, const std::string& data) { writeFileImpl(file, data, false); }
 
 void writeFileAtomic(const fs::path& file, const std::string& data) {
+  writeFileAtomicWith(file, [&](const fs::path& tmp) { writeFileImpl(tmp, data, false); });
+}
+
+void writeFileAtomicWith(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   cleanStale(file);
   const fs::path tmp = siblingTemp(file, "tmp");
   try {
-    writeFileImpl(tmp, data, true);
+    write(tmp);
+    // Durable before the rename, whoever wrote it.
+    const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || (::fdatasync(fd) != 0 && errno != EINVAL)) {
+      const int e = errno;
+      if (fd >= 0) ::close(fd);
+      throw InputError(file.string(), std::string("write failed: ") + std::strerror(e));
+    }
+    ::close(fd);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

@@ -73,14 +73,26 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
       "track -q " + plan,
       "labels import " + assets() + " " + (dir() / "labels.png").string(),
       "inspect " + kData + "aircraft.obj --rules " + kData + "rules.yaml",
+      "export " + plan + " --gltf " + (dir() / "plan.glb").string(),
   };
   for (const std::string& c : commands) {
     const std::string m = mapsOf(c);
     ASSERT_FALSE(m.empty()) << c;
     EXPECT_TRUE(maps(m, "libc.so")) << c;  // the dump is a real maps file
-    for (const char* lib : {"libpcl", "libvtk", "climbcover-cloud.so", "libopencv_imgcodecs", "libgdal"})
+    for (const char* lib : {"libpcl", "libvtk", "climbcover-cloud.so", "libopencv_imgcodecs", "libgdal",
+                            "climbcover-rosbag.so", "librosbag", "libpython3"})
       EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
   }
+}
+
+// Issue 16: librosbag (and the Python it links) only for `export --ros`.
+TEST_F(LazyLoad, ExportRosMapsRosbagThroughThePlugin) {
+  const std::string plan = (dir() / "plan-ros").string();
+  ASSERT_EQ(climbcover::test::run("plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
+  const std::string m = mapsOf("export " + plan + " --ros " + (dir() / "plan.bag").string());
+  EXPECT_TRUE(maps(m, "climbcover-rosbag.so"));
+  EXPECT_TRUE(maps(m, "librosbag_storage"));
+  EXPECT_FALSE(maps(m, "libpcl"));
 }
 
 TEST_F(LazyLoad, MissingPluginIsOneLineExitOne) {

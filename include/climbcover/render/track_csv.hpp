@@ -2,7 +2,8 @@
 // (PLAN_DIR/track.csv), parsed from its text. Header, exactly:
 //   time_s,theta,axial,psi,x,y,z,qx,qy,qz,qw,waypoint
 // theta in radians and axial in metres in the grid's convention, one row per
-// simulation step. What the figures draw and what `coverage` sweeps is kept.
+// simulation step. What the figures draw, what `coverage` sweeps and what the
+// ROS bag replays is kept.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
