@@ -14,7 +14,7 @@ endfunction()
 
 climbcover_test(test_core SOURCES core/labels_test.cpp core/frame_test.cpp core/grid_test.cpp LIBS climbcover_core)
 
-foreach(stage mesh cloud grid prepare plan track export io render cli example fuzz)
+foreach(stage mesh cloud segment grid prepare plan track export io render cli example fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

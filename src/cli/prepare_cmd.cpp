@@ -16,8 +16,10 @@ namespace fs = std::filesystem;
 namespace {
 
 struct PrepareOptions {
-  std::string input, output, axis = "auto", up, origin, z_range, surface = "paper", tie_break = "majority";
+  std::string input, output, axis = "auto", up, origin, z_range, surface = "paper", tie_break = "majority",
+      segment = "auto";
   PrepareSettings s;
+  bool strict = false;
 };
 
 // Options shared by prepare and densify (the grid resolution sets the
@@ -33,11 +35,16 @@ void addCommonOptions(CLI::App* sub, PrepareOptions& o) {
       ->capture_default_str();
   sub->add_option("--up", o.up, "Up direction x,y,z (default +y, or +z when the axis is along y)");
   sub->add_option("--origin", o.origin, "A point x,y,z on the axis (default: on the barrel's centre line)");
+  sub->add_option("--segment", o.segment,
+                  "auto: rules' labels, geometry inside unnamed and appendage-carrying skin parts; geometry: part names "
+                  "ignored; rules: the rules alone")
+      ->capture_default_str();
   sub->add_option("--max-triangles", o.s.max_triangles, "Refuse meshes with more triangles")->capture_default_str();
 }
 
 void applyCommon(PrepareOptions& o) {
   o.s.frame.axis = AxisSpec::parse(o.axis);
+  o.s.segment.mode = parseSegmentMode(o.segment);
   if (!o.up.empty()) o.s.frame.up = parseVector3(o.up, "--up");
   if (!o.origin.empty()) o.s.frame.origin = parseVector3(o.origin, "--origin");
 }
@@ -71,6 +78,11 @@ void runPrepare(PrepareOptions& o, const Output& out) {
   // Refuse a folder that is not ours before minutes of work, not after.
   io::AtomicDir::checkReplaceable(o.output, io::assetsFolderKind());
   const PrepareResult r = prepare(o.input, o.s, [&](const std::string& s) { out.progress(s); });
+  if (!r.guard.ok()) {
+    // Before writing: with --strict the previous assets stay untouched.
+    if (o.strict) throw InputError(o.input, r.guard.warning() + " (--strict)");
+    std::fprintf(stderr, "warning: %s: %s\n", o.input.c_str(), r.guard.warning().c_str());
+  }
   out.progress("write: " + o.output);
   // cloud.pcd goes into the same atomic folder as the grid assets.
   io::writeAssets(o.output, r.assets, [&](const fs::path& dir) { writeLabelledCloud(dir / "cloud.pcd", r.cloud); });
@@ -107,6 +119,7 @@ void addPrepare(CLI::App& app, Output& out) {
                   "Keep attached-part points within this distance of the skin (m); default one cell");
   sub->add_option("--tie-break", o->tie_break, "Equal radii: majority (paper) or obstacle")->capture_default_str();
   sub->add_option("--max-cells", o->s.unfold.max_cells, "Refuse grids with more cells")->capture_default_str();
+  sub->add_flag("--strict", o->strict, "Exit 2 (writing nothing) when R jumps off the skin (an appendage read as skin)");
   sub->add_flag("-q,--quiet", out.quiet, "No progress or summary on stderr");
   sub->callback([o, &out] { runPrepare(*o, out); });
 

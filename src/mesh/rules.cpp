@@ -183,6 +183,12 @@ default: drop
                "built-in rules");
 }
 
+Rules Rules::keepingUnnamed(LabelId label) const {
+  Rules r = *this;
+  if (r.default_.drop) r.default_ = RuleDecision{false, label, "default"};
+  return r;
+}
+
 RuleDecision Rules::classify(const std::string& part, const std::string& material) const {
   for (const Rule& r : rules_)
     if (re2::RE2::PartialMatch(part, *r.re) || (!material.empty() && re2::RE2::PartialMatch(material, *r.re)))

@@ -81,6 +81,37 @@ nlohmann::json frameOptions(const PrepareSettings& s) {
   return j;
 }
 
+// Cuts the skin parts of d.mesh into skin and appendages (segment_mesh.hpp);
+// true when a triangle changed label.
+bool segment(DenseMesh& d, const PrepareSettings& s, const fs::path& input, const Progress& progress,
+             std::vector<StepTime>* timings) {
+  Timer t(timings, "segment");
+  const bool geometry = s.segment.mode == SegmentMode::kGeometry;
+  std::vector<bool> segmentable(d.mesh.parts.size(), false);
+  for (std::size_t p = 0; p < d.mesh.parts.size(); ++p) {
+    const MeshPart& part = d.mesh.parts[p];
+    segmentable[p] = !part.dropped && (geometry || part.label == label::kFuselage);
+  }
+  // The skin model is fitted to the points that may be skin: every kept
+  // part's in geometry mode, the fuselage's otherwise.
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(d.cloud.size());
+  for (std::size_t k = 0; k < d.cloud.size(); ++k)
+    if (geometry || d.cloud.labels[k] == label::kFuselage) pts.push_back(d.cloud.points[k].cast<double>());
+  d.segmentation = namingInput(input, [&] { return segmentMesh(d.mesh, d.labels, d.frame, pts, segmentable, s.segment); });
+  const SegmentReport& r = d.segmentation;
+  if (r.ran)
+    say(progress, "segment: skin model on " + std::to_string(r.fitted_slices) + " slices, barrel radius " +
+                      std::to_string(r.barrel_radius) + " m; " + std::to_string(r.pieces.size()) + " appendages, " +
+                      std::to_string(r.appendage_triangles) + " triangles");
+  for (const Appendage& a : r.pieces)
+    say(progress, "segment:   " + d.labels.name(a.label) + ": " + std::to_string(a.triangles) + " triangles, " +
+                      std::to_string(a.area) + " m2, axial " + std::to_string(a.z_lo) + " .. " + std::to_string(a.z_hi) +
+                      " m, azimuth " + std::to_string(a.azimuth_deg) + " deg, reach " + std::to_string(a.reach) +
+                      " m, flatness " + std::to_string(a.flatness));
+  return r.changed;
+}
+
 }  // namespace
 
 SurfaceMode parseSurfaceMode(const std::string& text) {
@@ -110,7 +141,9 @@ bool isPointCloudFile(const fs::path& input) {
 DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, const Progress& progress,
                            std::vector<StepTime>* timings) {
   DenseMesh d;
-  const Rules rules = loadRules(s);
+  const bool segmenting = s.segment.mode != SegmentMode::kRules;
+  // Segmentation keeps the parts no rule names (a body called "388") to cut them.
+  const Rules rules = segmenting ? loadRules(s).keepingUnnamed(label::kFuselage) : loadRules(s);
   d.labels = rules.labels();
   {
     Timer t(timings, "import");
@@ -145,6 +178,15 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
       Timer t(timings, "frame");
       d.frame = namingInput(input, [&] { return chooseFrame(d.cloud, d.labels, s.frame); });
     }
+    if (pass == 0 && segmenting && segment(d, s, input, progress, timings)) {
+      // Appendages are no longer fuselage: the body, its frame and rho_max change.
+      {
+        Timer t(timings, "densify (segmented)");
+        d.cloud = densify(d.mesh, h, s.max_points);
+      }
+      Timer t(timings, "frame");
+      d.frame = namingInput(input, [&] { return chooseFrame(d.cloud, d.labels, s.frame); });
+    }
     d.max_edge = h;
     if (s.max_edge > 0) break;
     const BodyExtent body = bodyExtent(d.cloud, d.frame, d.labels);
@@ -169,6 +211,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     frame = dense.frame;
     r.cloud = std::move(dense.cloud);
     r.max_edge = dense.max_edge;
+    r.segmentation = dense.segmentation;
     r.input_triangles = dense.triangles_read;
   } else {
     if (s.surface == SurfaceMode::kExact)
@@ -207,6 +250,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
   }
   r.report = u.report;
   r.assets.grid = std::move(u.grid);
+  r.guard = checkRadius(r.assets.grid);
 
   nlohmann::json src;
   src["input"] = input.string();
@@ -222,11 +266,16 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
   if (s.unfold.z_range) opt["z_range"] = {(*s.unfold.z_range)[0], (*s.unfold.z_range)[1]};
   opt["attach_tol"] = u.report.attach_tol;
   opt["tie_break"] = tieBreakName(s.unfold.tie_break);
+  opt["segment"] = segmentModeName(s.segment.mode);
   opt["frame"] = frameOptions(s);
   if (r.from_mesh) opt["max_edge"] = r.max_edge;
   opt["normal_neighbours"] = s.normal_neighbours;
   src["options"] = opt;
   src["points"] = r.cloud.size();
+  if (r.segmentation.changed) src["segmentation"] = {{"appendages", r.segmentation.pieces.size()},
+                                                     {"triangles", r.segmentation.appendage_triangles},
+                                                     {"tolerance", r.segmentation.tolerance}};
+  src["guard"] = {{"suspect_cells", r.guard.suspect_cells}, {"max_jump", r.guard.max_jump}};
   src["holes"] = {{"filled", u.report.holes_filled}, {"empty", u.report.holes_left_empty}};
   r.assets.source = src;
   return r;

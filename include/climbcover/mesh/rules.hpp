@@ -39,6 +39,11 @@ class Rules {
   static Rules builtin();
 
   RuleDecision classify(const std::string& part, const std::string& material) const;
+  // The same rules, except that a default of `drop` becomes `label`, its
+  // decision still described as "default": `prepare --segment auto|geometry`
+  // keeps the parts no rule names (a body named "388" or "77W") to segment
+  // them, instead of dropping them.
+  Rules keepingUnnamed(LabelId label) const;
   const LabelTable& labels() const { return labels_; }
   const std::string& source() const { return source_; }
   std::size_t size() const;

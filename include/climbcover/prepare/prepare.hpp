@@ -17,6 +17,8 @@
 #include "climbcover/grid/unfold.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/mesh/labelled_mesh.hpp"
+#include "climbcover/segment/radius_guard.hpp"
+#include "climbcover/segment/segment_mesh.hpp"
 
 namespace climbcover {
 
@@ -32,6 +34,7 @@ struct PrepareSettings {
   FrameSettings frame;
   UnfoldSettings unfold;
   SurfaceMode surface = SurfaceMode::kPaper;
+  SegmentSettings segment;        // --segment auto|geometry|rules (segment_mesh.hpp)
   double max_edge = 0;            // metres; <= 0: half the smaller of dz and rho_max * dtheta
   int normal_neighbours = 16;     // k nearest neighbours of the PCA normal
   std::size_t max_triangles = 20'000'000;
@@ -49,6 +52,8 @@ struct PrepareResult {
   UnfoldReport report;
   std::vector<StepTime> timings;
   double max_edge = 0;            // as used (mesh input)
+  SegmentReport segmentation;     // what geometry found (ran == false: not run or nothing to cut)
+  RadiusGuard guard;              // R checked after unfolding (radius_guard.hpp)
   std::size_t input_triangles = 0;
   bool from_mesh = false;
 };
@@ -71,6 +76,7 @@ struct DenseMesh {
   CylFrame frame;
   double max_edge = 0;
   std::size_t triangles_read = 0;
+  SegmentReport segmentation;
 };
 DenseMesh importAndDensify(const std::filesystem::path& mesh, const PrepareSettings& settings,
                            const Progress& progress, std::vector<StepTime>* timings);

@@ -1,0 +1,91 @@
+// Segmentation from geometry (issue 17): which triangles of a mesh are the
+// fuselage skin and which are appendages (wings, fin, stabilizers, nacelles,
+// pylons, fairings, antennas), when the mesh does not name its parts.
+//
+//   skin model (skin_model.hpp)  ->  every triangle with a vertex farther
+//   than `tolerance` outside it is appendage  ->  appendage triangles
+//   grouped into connected pieces (shared vertices, welded by position)  ->
+//   each piece classed from its axial position, azimuth, reach and
+//   flatness  ->  new mesh parts with the class's label.
+//
+// The pieces then go down the path of named attached parts unchanged: the
+// unfolding keeps only their footprint on the skin (surface_reduce.hpp), so
+// their surface never enters R.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "climbcover/core/frame.hpp"
+#include "climbcover/core/labels.hpp"
+#include "climbcover/mesh/labelled_mesh.hpp"
+#include "climbcover/segment/skin_model.hpp"
+
+namespace climbcover {
+
+enum class SegmentMode {
+  kAuto,      // rules' labels kept; parts no rule names and skin parts carrying appendages are segmented
+  kGeometry,  // part names ignored (only the rules' drops stay): every kept part segmented
+  kRules,     // the rules alone (no segmentation)
+};
+SegmentMode parseSegmentMode(const std::string& text);  // InputError naming --segment
+std::string segmentModeName(SegmentMode m);
+
+// The label of appendages that are neither wing, stabilizer nor engine: an
+// attached, non-traversable obstacle. Added to the table only when used.
+inline constexpr const char* kAppendageLabel = "appendage";
+
+struct SegmentSettings {
+  SegmentMode mode = SegmentMode::kAuto;
+  // Metres outside the skin model beyond which a vertex is appendage; <= 0:
+  // 5 % of the barrel radius, at least 0.1 m.
+  double tolerance = 0;
+  // Auto mode: a part the rules named is segmented only when one of its
+  // pieces reaches this far out (relative to the barrel radius), so that
+  // a fuselage part with a small bulge is left as the rules labelled it.
+  double significant_reach = 0.5;
+  // Pieces reaching out less than this (relative to the barrel radius) are
+  // bumps of the skin, not obstacles: a belly fairing, a blister. They stay
+  // skin (R follows them; the guard's 1 m limit is far above them).
+  double bump_reach = 0.25;
+  SkinModelSettings skin;
+};
+
+// One appendage piece, as `inspect` and the summary list it.
+struct Appendage {
+  LabelId label = label::kEmpty;
+  std::string part;         // the part its first triangle came from
+  std::size_t triangles = 0;
+  double area = 0;          // m^2
+  double z_lo = 0, z_hi = 0;  // axial range in the frame
+  double azimuth_deg = 0;   // area-weighted direction from the skin's centre; 90 = top
+  double reach = 0;         // largest distance outside the skin model, m
+  double flatness = 0;      // sqrt(smallest / middle eigenvalue) of its area: 0 = a plate
+};
+
+struct SegmentReport {
+  bool ran = false;              // a skin model was fitted and some part was examined
+  bool changed = false;          // some triangle changed label
+  double tolerance = 0;          // as used
+  double barrel_radius = 0;
+  int fitted_slices = 0;
+  std::size_t skin_triangles = 0;
+  std::size_t appendage_triangles = 0;
+  std::size_t bumps = 0;         // pieces left as skin (bump_reach)
+  std::vector<Appendage> pieces; // largest area first
+};
+
+// Segments `mesh` in `frame`, measuring against a skin model fitted to
+// `skin_points` (dense samples of the segmented surface). `segmentable[p]`
+// says which parts may be cut; in auto mode a part with a rule label is cut
+// only when it carries a significant piece (settings.significant_reach),
+// the others (rule "default") always. Appendage triangles move to new parts
+// named "<part>/<class> <k>" (rule "geometry: ..."); skin triangles of a
+// part whose label is attached move to a part labelled fuselage. May add
+// the "appendage" label to `labels`. Throws InputError when `skin_points`
+// hold no closed section (not a fuselage: a wing alone, a flat plate).
+SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame& frame,
+                          const std::vector<Eigen::Vector3d>& skin_points, const std::vector<bool>& segmentable,
+                          const SegmentSettings& settings);
+
+}  // namespace climbcover

@@ -1,0 +1,272 @@
+#include "climbcover/segment/segment_mesh.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "climbcover/core/error.hpp"
+
+namespace climbcover {
+namespace {
+
+// A fuselage is long: a closed body shorter than this many diameters (a
+// sphere, an engine pod alone) is refused rather than unfolded into nonsense.
+constexpr double kMinSlenderness = 2.0;
+// A piece is a lifting surface (wing, fin, stabilizer) when its area is a
+// plate: the smallest spread at most this fraction of the middle one.
+constexpr double kPlate = 0.35;
+// Pieces centred behind this fraction of the body length are the tail's.
+constexpr double kTailStart = 0.6;
+
+struct UnionFind {
+  std::vector<std::uint32_t> p;
+  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) p[std::max(a, b)] = std::min(a, b);  // smallest index is the root: deterministic
+  }
+};
+
+// Vertices at the same position (to 0.1 mm) are one vertex for
+// connectivity, also across parts and across the seams of a model's UV map.
+std::vector<std::uint32_t> weldIds(const std::vector<Eigen::Vector3d>& v) {
+  std::unordered_map<std::uint64_t, std::uint32_t> seen;
+  seen.reserve(v.size() * 2);
+  std::vector<std::uint32_t> id(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const auto q = [](double x) { return std::uint64_t(std::int64_t(std::llround(x * 1e4)) & 0x1fffff); };
+    const std::uint64_t key = q(v[k].x()) | q(v[k].y()) << 21 | q(v[k].z()) << 42;
+    id[k] = seen.emplace(key, std::uint32_t(k)).first->second;
+  }
+  return id;
+}
+
+struct Piece {
+  std::vector<std::uint32_t> faces;
+  Appendage info;
+};
+
+std::vector<Piece> connectedPieces(const LabelledMesh& mesh, const std::vector<std::uint8_t>& appendage,
+                                   const std::vector<std::uint32_t>& weld) {
+  const std::size_t nf = mesh.faces.size();
+  UnionFind uf(nf);
+  std::vector<std::uint32_t> owner(mesh.vertices.size(), UINT32_MAX);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!appendage[f]) continue;
+    for (std::uint32_t v : mesh.faces[f]) {
+      std::uint32_t& o = owner[weld[v]];
+      if (o == UINT32_MAX) o = std::uint32_t(f);
+      else uf.unite(o, std::uint32_t(f));
+    }
+  }
+  std::unordered_map<std::uint32_t, std::size_t> index;
+  std::vector<Piece> pieces;
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!appendage[f]) continue;
+    const auto [it, fresh] = index.emplace(uf.find(std::uint32_t(f)), pieces.size());
+    if (fresh) pieces.emplace_back();
+    pieces[it->second].faces.push_back(std::uint32_t(f));
+  }
+  return pieces;
+}
+
+void describe(Piece& piece, const LabelledMesh& mesh, const CylFrame& frame, const std::vector<double>& dist) {
+  Appendage& a = piece.info;
+  a.triangles = piece.faces.size();
+  a.part = mesh.parts[mesh.face_part[piece.faces.front()]].name;
+  a.z_lo = std::numeric_limits<double>::infinity();
+  a.z_hi = -a.z_lo;
+  Eigen::Vector2d dir(0, 0);
+  Eigen::Vector3d mean(0, 0, 0);
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (std::uint32_t f : piece.faces) {
+    const auto& t = mesh.faces[f];
+    const Eigen::Vector3d &p0 = mesh.vertices[t[0]], &p1 = mesh.vertices[t[1]], &p2 = mesh.vertices[t[2]];
+    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
+    a.area += area;
+    mean += area * c;
+    second += area * c * c.transpose();
+    const Eigen::Vector3d d = c - frame.origin();
+    const Eigen::Vector2d xy(frame.ex().dot(d), frame.ey().dot(d));
+    if (xy.norm() > 0) dir += area * xy.normalized();
+    for (std::uint32_t v : t) {
+      const double z = frame.ez().dot(mesh.vertices[v] - frame.origin());
+      a.z_lo = std::min(a.z_lo, z);
+      a.z_hi = std::max(a.z_hi, z);
+      a.reach = std::max(a.reach, dist[v]);
+    }
+  }
+  a.azimuth_deg = std::atan2(dir.y(), dir.x()) * 180 / M_PI;
+  if (a.area > 0) {
+    mean /= a.area;
+    const Eigen::Matrix3d cov = second / a.area - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
+    a.flatness = ev[1] > 0 ? std::sqrt(ev[0] / ev[1]) : 0;
+  }
+}
+
+LabelId appendageLabel(LabelTable& labels) {
+  if (const LabelInfo* l = labels.find(kAppendageLabel)) return l->id;
+  LabelInfo info;
+  info.id = labels.nextFreeId("segmentation");
+  info.name = kAppendageLabel;
+  info.color = {160, 32, 240};
+  info.traversable = false;
+  info.attached = true;
+  labels.add(info, "segmentation");
+  return info.id;
+}
+
+// The class of a piece from where it is and what shape it has (see the header).
+LabelId classify(const Appendage& a, double z_lo, double z_hi, double radius, const SegmentSettings& s,
+                 LabelTable& labels) {
+  if (a.reach < s.significant_reach * radius) return appendageLabel(labels);  // fairing, antenna, blister
+  const double t = z_hi > z_lo ? (0.5 * (a.z_lo + a.z_hi) - z_lo) / (z_hi - z_lo) : 0.5;
+  if (a.flatness < kPlate) return t > kTailStart ? label::kRearStabilizer : label::kWing;
+  return label::kEngine;
+}
+
+}  // namespace
+
+SegmentMode parseSegmentMode(const std::string& text) {
+  if (text == "auto") return SegmentMode::kAuto;
+  if (text == "geometry") return SegmentMode::kGeometry;
+  if (text == "rules") return SegmentMode::kRules;
+  throw InputError("--segment", "'" + text + "' is not auto, geometry or rules");
+}
+
+std::string segmentModeName(SegmentMode m) {
+  switch (m) {
+    case SegmentMode::kAuto: return "auto";
+    case SegmentMode::kGeometry: return "geometry";
+    case SegmentMode::kRules: return "rules";
+  }
+  return "auto";
+}
+
+SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame& frame,
+                          const std::vector<Eigen::Vector3d>& skin_points, const std::vector<bool>& segmentable,
+                          const SegmentSettings& s) {
+  SegmentReport rep;
+  if (s.mode == SegmentMode::kRules || segmentable.size() != mesh.parts.size() ||
+      std::none_of(segmentable.begin(), segmentable.end(), [](bool b) { return b; }))
+    return rep;
+  const SkinModel skin = SkinModel::fit(skin_points, frame, s.skin);
+  if (!skin.fitted())
+    throw InputError("not a fuselage: no cross-section along the axis is a closed curve (a wing or a plate alone?); "
+                     "label the parts with --rules and --segment rules");
+  const double length = skin.zMax() - skin.zMin();
+  if (length < kMinSlenderness * 2 * skin.maxRadius())
+    throw InputError("not a fuselage: the body is " + std::to_string(length) + " m long and " +
+                     std::to_string(2 * skin.maxRadius()) + " m across (a fuselage is at least " +
+                     std::to_string(int(kMinSlenderness)) + " diameters long)");
+  rep.ran = true;
+  rep.fitted_slices = skin.fittedSlices();
+  rep.barrel_radius = skin.maxRadius();
+  rep.tolerance = s.tolerance > 0 ? s.tolerance : std::max(0.1, 0.05 * skin.maxRadius());
+
+  const std::size_t nf = mesh.faces.size();
+  std::vector<double> dist(mesh.vertices.size(), -std::numeric_limits<double>::infinity());
+  std::vector<std::uint8_t> used(mesh.vertices.size(), 0);
+  for (std::size_t f = 0; f < nf; ++f)
+    if (segmentable[mesh.face_part[f]])
+      for (std::uint32_t v : mesh.faces[f]) used[v] = 1;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (used[v]) dist[v] = skin.distance(mesh.vertices[v]);
+  std::vector<std::uint8_t> appendage(nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!segmentable[mesh.face_part[f]]) continue;
+    const auto& t = mesh.faces[f];
+    appendage[f] = std::max({dist[t[0]], dist[t[1]], dist[t[2]]}) > rep.tolerance;
+  }
+  const std::vector<std::uint32_t> weld = weldIds(mesh.vertices);
+
+  // Auto mode: a named part is cut only when it carries a significant piece.
+  std::vector<bool> cut = segmentable;
+  if (s.mode == SegmentMode::kAuto) {
+    std::vector<bool> significant(mesh.parts.size(), false);
+    for (Piece& p : connectedPieces(mesh, appendage, weld)) {
+      describe(p, mesh, frame, dist);
+      if (p.info.reach >= s.significant_reach * rep.barrel_radius)
+        for (std::uint32_t f : p.faces) significant[mesh.face_part[f]] = true;
+    }
+    for (std::size_t p = 0; p < mesh.parts.size(); ++p)
+      cut[p] = segmentable[p] && (mesh.parts[p].rule == "default" || significant[p]);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (!cut[mesh.face_part[f]]) appendage[f] = 0;
+  }
+
+  std::vector<Piece> pieces;
+  for (Piece& p : connectedPieces(mesh, appendage, weld)) {
+    describe(p, mesh, frame, dist);
+    if (p.info.reach >= s.bump_reach * rep.barrel_radius) pieces.push_back(std::move(p));
+    else ++rep.bumps;
+  }
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const Piece& a, const Piece& b) { return a.info.area > b.info.area; });
+
+  const std::size_t original_parts = mesh.parts.size();
+  auto newPart = [&](const MeshPart& from, const std::string& name, LabelId l, const std::string& rule) {
+    MeshPart part;
+    part.name = name;
+    part.material = from.material;
+    part.label = l;
+    part.rule = rule;
+    mesh.parts.push_back(part);
+    return std::uint32_t(mesh.parts.size() - 1);
+  };
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    Piece& p = pieces[k];
+    p.info.label = classify(p.info, skin.zMin(), skin.zMax(), rep.barrel_radius, s, labels);
+    const std::string cls = labels.name(p.info.label);
+    const MeshPart from = mesh.parts[mesh.face_part[p.faces.front()]];
+    const std::uint32_t id =
+        newPart(from, from.name + "/" + cls + " " + std::to_string(k + 1), p.info.label, "geometry: " + cls);
+    for (std::uint32_t f : p.faces) mesh.face_part[f] = id;
+    rep.appendage_triangles += p.faces.size();
+    rep.pieces.push_back(p.info);
+  }
+  // Skin triangles of an attached part (geometry mode: a wing part's root
+  // cap) are skin now: one fuselage part per such part.
+  std::vector<std::uint32_t> skin_part(original_parts, UINT32_MAX);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::uint32_t p = mesh.face_part[f];
+    if (p >= original_parts || !cut[p]) continue;
+    ++rep.skin_triangles;
+    const LabelInfo* info = labels.find(mesh.parts[p].label);
+    if (!info || !info->attached) continue;
+    if (skin_part[p] == UINT32_MAX)
+      skin_part[p] = newPart(mesh.parts[p], mesh.parts[p].name + "/skin", label::kFuselage, "geometry: skin");
+    mesh.face_part[f] = skin_part[p];
+  }
+  // Triangle counts and boxes of the parts cut and made, as `inspect` shows them.
+  auto touched = [&](std::size_t p) { return p >= original_parts || cut[p]; };
+  for (std::size_t p = 0; p < mesh.parts.size(); ++p)
+    if (touched(p)) mesh.parts[p].triangles = 0;
+  std::vector<bool> boxed(mesh.parts.size(), false);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!touched(mesh.face_part[f])) continue;
+    MeshPart& part = mesh.parts[mesh.face_part[f]];
+    ++part.triangles;
+    for (std::uint32_t v : mesh.faces[f]) {
+      const Eigen::Vector3d& q = mesh.vertices[v];
+      const bool first = !boxed[mesh.face_part[f]];
+      part.bbox_min = first ? q : part.bbox_min.cwiseMin(q);
+      part.bbox_max = first ? q : part.bbox_max.cwiseMax(q);
+      boxed[mesh.face_part[f]] = true;
+    }
+  }
+  rep.changed = rep.appendage_triangles > 0 ||
+                std::any_of(skin_part.begin(), skin_part.end(), [](std::uint32_t p) { return p != UINT32_MAX; });
+  return rep;
+}
+
+}  // namespace climbcover
