@@ -160,14 +160,21 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
       std::none_of(segmentable.begin(), segmentable.end(), [](bool b) { return b; }))
     return rep;
   const SkinModel skin = SkinModel::fit(skin_points, frame, s.skin);
+  // Auto mode on parts the rules named needs no cutting to be usable: a
+  // body that is no fuselage is then the rules' business, not an error.
+  bool must = s.mode == SegmentMode::kGeometry;
+  for (std::size_t p = 0; p < mesh.parts.size(); ++p) must = must || (segmentable[p] && mesh.parts[p].rule == "default");
+  const double length = skin.zMax() - skin.zMin();
+  const bool slender = skin.fitted() && length >= kMinSlenderness * 2 * skin.maxRadius();
+  if (!must && !slender) return rep;
   if (!skin.fitted())
     throw InputError("not a fuselage: no cross-section along the axis is a closed curve (a wing or a plate alone?); "
                      "label the parts with --rules and --segment rules");
-  const double length = skin.zMax() - skin.zMin();
-  if (length < kMinSlenderness * 2 * skin.maxRadius())
+  if (!slender)
     throw InputError("not a fuselage: the body is " + std::to_string(length) + " m long and " +
                      std::to_string(2 * skin.maxRadius()) + " m across (a fuselage is at least " +
-                     std::to_string(int(kMinSlenderness)) + " diameters long)");
+                     std::to_string(int(kMinSlenderness)) + " diameters long); label its parts with --rules and "
+                     "--segment rules");
   rep.ran = true;
   rep.fitted_slices = skin.fittedSlices();
   rep.barrel_radius = skin.maxRadius();

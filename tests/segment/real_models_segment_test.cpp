@@ -1,0 +1,143 @@
+// Segmentation on real meshes (tools/fetch-models; each test skips when its
+// model is absent). At a coarse grid (7.2 deg x 0.72 m) to keep CI cheap;
+// CLIMBCOVER_SEGMENT_FULL=1 runs the paper's 3.6 deg x 0.24 m, as
+// docs/segmentation.md reports.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "climbcover/prepare/prepare.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CLIMBCOVER_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CLIMBCOVER_SANITIZED 1
+#endif
+#endif
+
+using namespace climbcover;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kSrc = CLIMBCOVER_SOURCE_DIR;
+
+PrepareSettings settings(SegmentMode mode, const fs::path& rules = {}) {
+  PrepareSettings s;
+  s.segment.mode = mode;
+  s.rules = rules.string();
+  if (!std::getenv("CLIMBCOVER_SEGMENT_FULL")) {
+    s.unfold.dtheta_deg = 7.2;
+    s.unfold.dz = 0.72;
+  }
+  return s;
+}
+
+bool attachedObstacle(const GridAssets& g, LabelId l) {
+  const LabelInfo* info = g.labels.find(l);
+  return info && info->attached;
+}
+
+// Intersection over union of the cells that attached parts' footprints
+// cover. The two grids may differ in frame and extent (the body's points
+// differ), so each cell of `a` is compared with the cell of `b` that holds
+// the same place on the aircraft, and the union counts both grids' cells.
+double attachedIoU(const GridAssets& a, const GridAssets& b) {
+  auto partner = [](const GridAssets& from, const GridAssets& to, std::size_t c) -> long {
+    const CellIndex ij = from.geometry.cell(c);
+    const Eigen::Vector3d p = from.frame.toCartesian(1.0, from.geometry.theta(ij.i), from.geometry.axial(ij.j));
+    const Cylindrical q = to.frame.toCylindrical(p);
+    const int j = to.geometry.colOf(q.axial);
+    if (j < 0 || j >= to.geometry.j_max) return -1;
+    return long(to.geometry.index(to.geometry.rowOf(q.theta), j));
+  };
+  std::size_t inter = 0, only_a = 0, only_b = 0;
+  for (std::size_t c = 0; c < a.label.size(); ++c) {
+    if (!attachedObstacle(a, a.label[c])) continue;
+    const long d = partner(a, b, c);
+    (d >= 0 && attachedObstacle(b, b.label[std::size_t(d)]) ? inter : only_a)++;
+  }
+  for (std::size_t c = 0; c < b.label.size(); ++c) {
+    if (!attachedObstacle(b, b.label[c])) continue;
+    const long d = partner(b, a, c);
+    if (!(d >= 0 && attachedObstacle(a, a.label[std::size_t(d)]))) ++only_b;
+  }
+  const std::size_t uni = inter + only_a + only_b;
+  return uni ? double(inter) / double(uni) : 1.0;
+}
+
+void expectSameGrid(const GridAssets& a, const GridAssets& b) {
+  ASSERT_EQ(a.geometry.cells(), b.geometry.cells());
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(0, std::memcmp(a.radius.data(), b.radius.data(), a.radius.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.normal.data(), b.normal.data(), a.normal.size() * sizeof(float)));
+}
+
+struct Named {
+  fs::path mesh, rules;
+};
+const Named kExample{kSrc / "data/example/aircraft.obj", kSrc / "data/example/rules.yaml"};
+const Named kA330{kSrc / "models/a330-mrtt/Models/A330-MRTT.ac", kSrc / "data/a330-mrtt/rules.yaml"};
+
+void namedPartsCase(const Named& n, double min_iou) {
+  if (!fs::exists(n.mesh)) GTEST_SKIP() << n.mesh << " is absent: run tools/fetch-models";
+  const PrepareResult rules = prepare(n.mesh, settings(SegmentMode::kRules, n.rules));
+  const PrepareResult autos = prepare(n.mesh, settings(SegmentMode::kAuto, n.rules));
+  expectSameGrid(rules.assets.grid, autos.assets.grid);  // auto changes nothing where parts are separate
+  const PrepareResult geo = prepare(n.mesh, settings(SegmentMode::kGeometry, n.rules));
+  EXPECT_TRUE(geo.segmentation.changed);
+  const double iou = attachedIoU(rules.assets.grid, geo.assets.grid);
+  EXPECT_GE(iou, min_iou);
+  std::printf("%s: attached-obstacle IoU geometry vs rules %.3f\n", n.mesh.filename().c_str(), iou);
+}
+}  // namespace
+
+TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
+// Not yet the 0.85 (0.64 at the paper's grid): in geometry mode the
+// refuelling pods on the tail cone lie within the skin tolerance of the
+// last slices and are read as skin, and the wing roots' outline differs.
+// Held here so that it does not get worse; docs/segmentation.md says more.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.6); }
+
+class OnePiece : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OnePiece, SkinIsSmoothAndRootsAreObstacles) {
+  const fs::path mesh = kSrc / "models" / GetParam();
+  if (!fs::exists(mesh)) GTEST_SKIP() << mesh << " is absent: run tools/fetch-models";
+  // CI runs the two smallest (about 1 s each in release; the E190 alone
+  // under the sanitizers); CLIMBCOVER_SEGMENT_FULL=1 runs all six.
+  const std::string name = GetParam();
+  if (!std::getenv("CLIMBCOVER_SEGMENT_FULL")) {
+#ifdef CLIMBCOVER_SANITIZED
+    if (name != "e190/E90.ac") GTEST_SKIP() << "sanitizers: the E190 only (CLIMBCOVER_SEGMENT_FULL=1 for all)";
+#endif
+    if (name != "e190/E90.ac" && name != "a320/A320.ac") GTEST_SKIP() << "CLIMBCOVER_SEGMENT_FULL=1 runs this one";
+  }
+  const PrepareResult r = prepare(mesh, settings(SegmentMode::kAuto));
+  ASSERT_TRUE(r.segmentation.changed);
+  const GridAssets& g = r.assets.grid;
+  EXPECT_TRUE(r.guard.ok()) << r.guard.warning();
+  EXPECT_LE(r.guard.max_jump, 1.0);
+  // Wing roots on both sides (below the horizontal or at it), the fin on top.
+  std::size_t wing_left = 0, wing_right = 0, fin = 0;
+  for (std::size_t c = 0; c < g.geometry.cells(); ++c) {
+    const double th = g.geometry.theta(g.geometry.cell(c).i);
+    if (g.label[c] == label::kWing) (std::cos(th) > 0 ? wing_right : wing_left)++;
+    if (g.label[c] == label::kRearStabilizer && std::sin(th) > 0.9) ++fin;
+  }
+  EXPECT_GT(wing_left, 10u);
+  EXPECT_GT(wing_right, 10u);
+  EXPECT_GT(fin, 5u);
+}
+
+INSTANTIATE_TEST_SUITE_P(FlightGear, OnePiece,
+                         ::testing::Values("a320/A320.ac", "a332/A332.ac", "b777/77W.ac", "b787/788.ac",
+                                           "a350/359.ac", "e190/E90.ac"),
+                         [](const auto& info) {
+                           std::string n = fs::path(info.param).stem().string();
+                           for (char& ch : n) if (!std::isalnum((unsigned char)ch)) ch = '_';
+                           return "M" + n;
+                         });
