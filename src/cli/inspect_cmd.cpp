@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "climbcover/mesh/mesh_import.hpp"
+#include "climbcover/prepare/prepare.hpp"
 #include "commands.hpp"
 
 namespace climbcover::cli {
@@ -14,6 +15,7 @@ namespace {
 struct InspectOptions {
   std::string mesh;
   std::string rules;
+  std::string segment = "auto";
   std::size_t max_triangles = ImportSettings{}.max_triangles;
 };
 
@@ -21,6 +23,36 @@ std::string fmt(const char* f, double a, double b, double c) {
   char buf[96];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
+}
+
+// What `prepare --segment` would cut the parts into (segment_mesh.hpp), in
+// the frame prepare would choose.
+void printSegmentation(const InspectOptions& o) {
+  PrepareSettings ps;
+  ps.rules = o.rules;
+  ps.max_triangles = o.max_triangles;
+  ps.segment.mode = parseSegmentMode(o.segment);
+  if (ps.segment.mode == SegmentMode::kRules) return;
+  const DenseMesh d = importAndDensify(o.mesh, ps, {}, nullptr);
+  const SegmentReport& r = d.segmentation;
+  std::cout << "\nsegmentation (--segment " << o.segment << "): ";
+  if (!r.ran) {
+    std::cout << "nothing to cut (no part labelled fuselage, or no closed body)\n";
+    return;
+  }
+  std::printf("skin model on %d slices, barrel radius %.2f m, tolerance %.3f m; %zu skin triangles, %zu appendages "
+              "(%zu triangles), %zu bumps left as skin\n",
+              r.fitted_slices, r.barrel_radius, r.tolerance, r.skin_triangles, r.pieces.size(), r.appendage_triangles,
+              r.bumps);
+  if (r.pieces.empty()) return;
+  std::printf("  %-16s %9s %10s  %-20s %8s %8s  %s\n", "class", "triangles", "area (m2)", "axial range (m)",
+              "azimuth", "reach", "from part");
+  for (const Appendage& a : r.pieces) {
+    char range[48];
+    std::snprintf(range, sizeof range, "%.2f .. %.2f", a.z_lo, a.z_hi);
+    std::printf("  %-16s %9zu %10.2f  %-20s %7.0f° %7.2fm  %s\n", d.labels.name(a.label).c_str(), a.triangles, a.area,
+                range, a.azimuth_deg, a.reach, a.part.c_str());
+  }
 }
 
 void runInspect(const InspectOptions& o) {
@@ -52,6 +84,7 @@ void runInspect(const InspectOptions& o) {
     if (per_label[l.id] > 0)
       std::cout << "  " << l.name << ": " << per_label[l.id] << " triangles"
                 << (l.traversable ? " (traversable)" : "") << "\n";
+  printSegmentation(o);
 }
 
 }  // namespace
@@ -62,6 +95,8 @@ void addInspect(CLI::App& app, Output&) {
   sub->add_option("mesh", o->mesh, "Mesh file (any format assimp reads: OBJ, PLY, STL, glTF, FBX, AC3D, ...)")
       ->required();
   sub->add_option("--rules", o->rules, "Rules file (YAML) mapping part names to labels; default: built-in rules");
+  sub->add_option("--segment", o->segment, "Also list what segmentation from geometry finds: auto, geometry or rules (none)")
+      ->capture_default_str();
   sub->add_option("--max-triangles", o->max_triangles, "Refuse meshes with more triangles than this")
       ->capture_default_str();
   sub->callback([o] { runInspect(*o); });

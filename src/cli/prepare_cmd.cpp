@@ -33,7 +33,7 @@ void addCommonOptions(CLI::App* sub, PrepareOptions& o) {
                   "Densify: split edges longer than this (m); default half the smaller of dz and rho_max*dtheta");
   sub->add_option("--axis", o.axis, "Fuselage axis: auto (the barrel's axis, fitted to cross-section centres), x, -x, y, -y, z, -z or ax,ay,az")
       ->capture_default_str();
-  sub->add_option("--up", o.up, "Up direction x,y,z (default +y, or +z when the axis is along y)");
+  sub->add_option("--up", o.up, "Up direction: x, -x, y, ..., or x,y,z (default +y, or +z when the axis is along y)");
   sub->add_option("--origin", o.origin, "A point x,y,z on the axis (default: on the barrel's centre line)");
   sub->add_option("--segment", o.segment,
                   "auto: rules' labels, geometry inside unnamed and appendage-carrying skin parts; geometry: part names "
@@ -42,10 +42,23 @@ void addCommonOptions(CLI::App* sub, PrepareOptions& o) {
   sub->add_option("--max-triangles", o.s.max_triangles, "Refuse meshes with more triangles")->capture_default_str();
 }
 
+// --up takes what --axis takes, but a direction only: "x", "-y", "+z" or x,y,z.
+Eigen::Vector3d parseUp(const std::string& text) {
+  const std::string what = "'" + text + "' is not x, +x, -x, y, +y, -y, z, +z, -z or a vector x,y,z";
+  AxisSpec a;
+  try {
+    a = AxisSpec::parse(text);
+  } catch (const InputError&) {
+    throw InputError("--up", what);
+  }
+  if (a.choice == AxisChoice::kAuto) throw InputError("--up", what);
+  return a.vector;
+}
+
 void applyCommon(PrepareOptions& o) {
   o.s.frame.axis = AxisSpec::parse(o.axis);
   o.s.segment.mode = parseSegmentMode(o.segment);
-  if (!o.up.empty()) o.s.frame.up = parseVector3(o.up, "--up");
+  if (!o.up.empty()) o.s.frame.up = parseUp(o.up);
   if (!o.origin.empty()) o.s.frame.origin = parseVector3(o.origin, "--origin");
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -48,7 +49,9 @@ bool attachedObstacle(const GridAssets& g, LabelId l) {
 double attachedIoU(const GridAssets& a, const GridAssets& b) {
   auto partner = [](const GridAssets& from, const GridAssets& to, std::size_t c) -> long {
     const CellIndex ij = from.geometry.cell(c);
-    const Eigen::Vector3d p = from.frame.toCartesian(1.0, from.geometry.theta(ij.i), from.geometry.axial(ij.j));
+    // The cell's surface point (its R; the two frames' axes differ slightly).
+    const double rho = std::isfinite(from.radius[c]) ? double(from.radius[c]) : 1.0;
+    const Eigen::Vector3d p = from.frame.toCartesian(rho, from.geometry.theta(ij.i), from.geometry.axial(ij.j));
     const Cylindrical q = to.frame.toCylindrical(p);
     const int j = to.geometry.colOf(q.axial);
     if (j < 0 || j >= to.geometry.j_max) return -1;
@@ -96,11 +99,11 @@ void namedPartsCase(const Named& n, double min_iou) {
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// Not yet the 0.85 (0.64 at the paper's grid): in geometry mode the
+// Not yet the 0.85 (0.62 on this coarse grid, 0.49 at the paper's): in geometry mode the
 // refuelling pods on the tail cone lie within the skin tolerance of the
 // last slices and are read as skin, and the wing roots' outline differs.
 // Held here so that it does not get worse; docs/segmentation.md says more.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.6); }
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.45); }
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 
