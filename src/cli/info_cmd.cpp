@@ -3,10 +3,12 @@
 // `plan` can read).
 #include "info_cmd.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "climbcover/io/assets_io.hpp"
+#include "climbcover/segment/radius_guard.hpp"
 
 namespace climbcover::cli {
 namespace {
@@ -21,14 +23,19 @@ void runInfo(const InfoOptions& o) {
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;
   const io::AssetsFile a = io::readAssets(o.dir, limits);
+  const RadiusGuard guard = checkRadius(a.grid);  // R against its neighbours (radius_guard.hpp)
   if (o.json) {
     nlohmann::ordered_json j;
     j["assets"] = o.dir;
     const nlohmann::ordered_json facts = io::summaryJson(a);  // a named object: items() refers into it
     for (const auto& [key, value] : facts.items()) j[key] = value;
+    j["guard"] = {{"suspect_cells", guard.suspect_cells}, {"jump_pairs", guard.jump_pairs}, {"max_jump", guard.max_jump}};
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "assets:      " << o.dir << "\n" << io::summary(a);
+    char line[96];
+    std::snprintf(line, sizeof line, "ok, largest neighbour jump of R %.2f m", guard.max_jump);
+    std::cout << "guard:       " << (guard.ok() ? std::string(line) : guard.warning()) << "\n";
   }
   std::cout.flush();
 }

@@ -9,6 +9,7 @@
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/io/assets_io.hpp"
+#include "climbcover/segment/radius_guard.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "options.hpp"
 
@@ -98,6 +99,12 @@ void runPlan(const PlanOptions& o, const Output& out) {
     }
   }();
   reportUnreachable(a.grid.geometry, p);
+  // Full coverage of a surface with a wing in it is no full coverage of the
+  // fuselage: say so whatever the assets' history (issue 17's guard).
+  const RadiusGuard guard = checkRadius(a.grid);
+  if (!guard.ok())
+    std::fprintf(stderr, "warning: %s: %s; the coverage reported is of that surface, not of the fuselage skin\n",
+                 o.assets.c_str(), guard.warning().c_str());
   out.progress("write: " + o.output);
   const auto t0 = std::chrono::steady_clock::now();
   io::PlanOutputOptions po;
