@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "climbcover/core/error.hpp"
 #include "climbcover/mesh/mesh_import.hpp"
 #include "climbcover/prepare/prepare.hpp"
 #include "commands.hpp"
@@ -33,9 +34,16 @@ void printSegmentation(const InspectOptions& o) {
   ps.max_triangles = o.max_triangles;
   ps.segment.mode = parseSegmentMode(o.segment);
   if (ps.segment.mode == SegmentMode::kRules) return;
-  const DenseMesh d = importAndDensify(o.mesh, ps, {}, nullptr);
-  const SegmentReport& r = d.segmentation;
   std::cout << "\nsegmentation (--segment " << o.segment << "): ";
+  DenseMesh d;
+  try {
+    d = importAndDensify(o.mesh, ps, {}, nullptr);
+  } catch (const InputError& e) {
+    // The parts are listed; what segmentation (or the frame) cannot do is a finding, not a failure.
+    std::cout << "not run: " << e.what() << "\n";
+    return;
+  }
+  const SegmentReport& r = d.segmentation;
   if (!r.ran) {
     std::cout << "nothing to cut (no part labelled fuselage, or no closed body)\n";
     return;

@@ -185,7 +185,7 @@ default: drop
 
 Rules Rules::keepingUnnamed(LabelId label) const {
   Rules r = *this;
-  if (r.default_.drop) r.default_ = RuleDecision{false, label, "default"};
+  if (r.default_.drop) r.default_ = RuleDecision{false, label, "default (kept to segment)"};  // segment_mesh.cpp
   return r;
 }
 

@@ -142,8 +142,10 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
                            std::vector<StepTime>* timings) {
   DenseMesh d;
   const bool segmenting = s.segment.mode != SegmentMode::kRules;
-  // Segmentation keeps the parts no rule names (a body called "388") to cut them.
-  const Rules rules = segmenting ? loadRules(s).keepingUnnamed(label::kFuselage) : loadRules(s);
+  // Segmentation keeps the parts the built-in rules do not name (a body
+  // called "388") to cut them. A rules file's own default is the user's
+  // decision (`default: fuselage` asks for the same), so it stands.
+  const Rules rules = segmenting && s.rules.empty() ? loadRules(s).keepingUnnamed(label::kFuselage) : loadRules(s);
   d.labels = rules.labels();
   {
     Timer t(timings, "import");

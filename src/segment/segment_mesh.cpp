@@ -17,6 +17,8 @@ constexpr double kMinSlenderness = 2.0;
 // A piece is a lifting surface (wing, fin, stabilizer) when its area is a
 // plate: the smallest spread at most this fraction of the middle one.
 constexpr double kPlate = 0.35;
+// The rule Rules::keepingUnnamed gives the parts it keeps instead of dropping.
+const char* const kKeptUnnamed = "default (kept to segment)";
 // Pieces centred behind this fraction of the body length are the tail's.
 constexpr double kTailStart = 0.6;
 
@@ -163,7 +165,7 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   // Auto mode on parts the rules named needs no cutting to be usable: a
   // body that is no fuselage is then the rules' business, not an error.
   bool must = s.mode == SegmentMode::kGeometry;
-  for (std::size_t p = 0; p < mesh.parts.size(); ++p) must = must || (segmentable[p] && mesh.parts[p].rule == "default");
+  for (std::size_t p = 0; p < mesh.parts.size(); ++p) must = must || (segmentable[p] && mesh.parts[p].rule == kKeptUnnamed);
   const double length = skin.zMax() - skin.zMin();
   const bool slender = skin.fitted() && length >= kMinSlenderness * 2 * skin.maxRadius();
   if (!must && !slender) return rep;
@@ -206,7 +208,7 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
         for (std::uint32_t f : p.faces) significant[mesh.face_part[f]] = true;
     }
     for (std::size_t p = 0; p < mesh.parts.size(); ++p)
-      cut[p] = segmentable[p] && (mesh.parts[p].rule == "default" || significant[p]);
+      cut[p] = segmentable[p] && (mesh.parts[p].rule == kKeptUnnamed || significant[p]);
     for (std::size_t f = 0; f < nf; ++f)
       if (!cut[mesh.face_part[f]]) appendage[f] = 0;
   }

@@ -90,6 +90,22 @@ void frameBench(benchmark::State& state, Size* s) {
   setCells(state, *s);
 }
 
+// import + densify + frame, as prepare runs them, under each --segment mode:
+// auto minus rules is what segmentation adds to prepare (issue 17: <= 2 s at
+// the paper's resolution on the example; geometry also re-densifies).
+void segmentWith(benchmark::State& state, Size* s, SegmentMode mode) {
+  PrepareSettings ps = s->settings;
+  ps.segment.mode = mode;
+  for (auto _ : state) {
+    DenseMesh d = importAndDensify(g_in.mesh, ps, {}, nullptr);
+    benchmark::DoNotOptimize(d.cloud.points.data());
+  }
+  setCells(state, *s);
+}
+void segmentRulesBench(benchmark::State& state, Size* s) { segmentWith(state, s, SegmentMode::kRules); }
+void segmentAutoBench(benchmark::State& state, Size* s) { segmentWith(state, s, SegmentMode::kAuto); }
+void segmentGeometryBench(benchmark::State& state, Size* s) { segmentWith(state, s, SegmentMode::kGeometry); }
+
 // What prepare does for a mesh: the face normals turned outward.
 void orientBench(benchmark::State& state, Size* s) {
   DenseMesh& d = dense(*s);
@@ -188,6 +204,9 @@ int main(int argc, char** argv) {
       Size* p = s.get();
       if (p->factor == 1) add("import", p, importBench);
       if (p->factor == 1) add("import_in_process", p, importInProcessBench);
+      if (p->factor == 1) add("mesh_segment_rules", p, segmentRulesBench);
+      if (p->factor == 1) add("mesh_segment_auto", p, segmentAutoBench);
+      if (p->factor == 1) add("mesh_segment_geometry", p, segmentGeometryBench);
       add("densify", p, densifyBench);
       add("frame", p, frameBench);
       add("normals", p, orientBench);

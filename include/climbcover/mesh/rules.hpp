@@ -40,7 +40,7 @@ class Rules {
 
   RuleDecision classify(const std::string& part, const std::string& material) const;
   // The same rules, except that a default of `drop` becomes `label`, its
-  // decision still described as "default": `prepare --segment auto|geometry`
+  // decision described as "default (kept to segment)": `prepare --segment auto|geometry`
   // keeps the parts no rule names (a body named "388" or "77W") to segment
   // them, instead of dropping them.
   Rules keepingUnnamed(LabelId label) const;

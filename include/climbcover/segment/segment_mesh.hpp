@@ -79,7 +79,7 @@ struct SegmentReport {
 // `skin_points` (dense samples of the segmented surface). `segmentable[p]`
 // says which parts may be cut; in auto mode a part with a rule label is cut
 // only when it carries a significant piece (settings.significant_reach),
-// the others (rule "default") always. Appendage triangles move to new parts
+// the parts Rules::keepingUnnamed kept always. Appendage triangles move to new parts
 // named "<part>/<class> <k>" (rule "geometry: ..."); skin triangles of a
 // part whose label is attached move to a part labelled fuselage. May add
 // the "appendage" label to `labels`. Throws InputError when `skin_points`
