@@ -19,7 +19,7 @@ function(climbcover_plugin name)
                                            CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endfunction()
 
-foreach(stage mesh cloud grid prepare coverage plan track export io render cli)
+foreach(stage mesh cloud segment grid prepare coverage plan track export io render cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
