@@ -16,7 +16,7 @@ namespace climbcover::cli {
 namespace {
 
 struct PlanOptions {
-  std::string assets, output, order = "areas", start;
+  std::string assets, output, order = "optimized", start;
   double sensor_width = PlannerSettings{}.sensor_width;
   int delta_j = 0;
   bool delta_j_given = false, strict = false, timings = false;
@@ -62,6 +62,10 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
                s.coverage.covered_free_cells, s.coverage.free_cells,
                percent(s.coverage.covered_free_cells, s.coverage.free_cells), s.coverage.covered_traversable_cells,
                s.coverage.traversable_cells, percent(s.coverage.covered_traversable_cells, s.coverage.traversable_cells));
+  if (p.order == PlanOrder::optimized)
+    std::fprintf(stderr, "tour: %zu areas, %zu searches settling %zu cells, %zu pairs by A*, %zu moves; connecting cost %.1f, lower bound %.1f (gap %.1f%%)\n", p.tour.clusters, p.tour.searches, p.tour.expanded, p.tour.exact_pairs, p.tour.iterations,
+                 p.tour.cost, p.tour.lower_bound,
+                 p.tour.lower_bound > 0 ? 100.0 * (p.tour.cost / p.tour.lower_bound - 1.0) : 0.0);
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
   std::fprintf(stderr, "time: grids %s, sampling %s, ordering %s, connecting %s, projection %s, total %s; write %s\n",
@@ -75,7 +79,7 @@ void runPlan(const PlanOptions& o, const Output& out) {
   s.sensor_width = o.sensor_width;
   if (o.delta_j_given) s.delta_j = o.delta_j;
   const auto order = parsePlanOrder(o.order);
-  if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1) or 'none' (sampling order)");
+  if (!order) throw InputError("--order " + o.order, "must be 'optimized' (the default), 'areas' (Algorithm 1) or 'none' (sampling order)");
   s.order = *order;
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
@@ -124,7 +128,7 @@ void addPlan(CLI::App& app, Output& out) {
   CLI::Option* dj = sub->add_option("--delta-j", o->delta_j,
                                     "Segment spacing and obstacle margin in cells (overrides --sensor-width; "
                                     "smaller than the sensor's leaves room for tracking errors)");
-  sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); none: in sampling order")
+  sub->add_option("--order", o->order, "optimized: areas in the order, entry corner and direction of the cheapest tour found; areas: by obstacle-bounded areas (Algorithm 1); none: in sampling order")
       ->capture_default_str();
   sub->add_option("--start", o->start,
                   "Start cell i,j (default: the first segment of the largest free region); segments the robot "

@@ -38,6 +38,18 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
                            {"theta_last_rad", g.theta(seg.i_last)}});
   }
   j["unreachable_segments"] = std::move(unreachable);
+  if (p.order == PlanOrder::optimized) {
+    // The optimiser's own figures, in A* cost units (eq. 4: index steps
+    // weighted by w), the quantity it minimises: the tour's connecting cost,
+    // a lower bound on any visiting order's, and the gap between them.
+    const TourStatistics& t = p.tour;
+    j["tour"] = {{"clusters", t.clusters},
+                 {"connecting_cost", t.cost},
+                 {"lower_bound", t.lower_bound},
+                 {"gap", t.lower_bound > 0 ? t.cost / t.lower_bound - 1.0 : 0.0},
+                 {"iterations", t.iterations},
+                 {"converged", t.converged}};
+  }
   if (options.timings) {
     const PlanTimings& t = p.timings;
     j["timings_ms"] = {{"grids", t.grids},           {"sampling", t.sampling},     {"ordering", t.ordering},

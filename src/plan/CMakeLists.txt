@@ -7,6 +7,9 @@ add_library(climbcover_plan STATIC
   connecting_segment.cpp
   waypoint.cpp
   planner.cpp
+  exit_costs.cpp
+  tour.cpp
+  optimized_order.cpp
   large_buffer.cpp
 )
 find_package(Threads REQUIRED)

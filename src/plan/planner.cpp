@@ -92,12 +92,14 @@ std::string_view name(PlanOrder order) {
       return "areas";
     case PlanOrder::none:
       return "none";
+    case PlanOrder::optimized:
+      return "optimized";
   }
   return "unknown";
 }
 
 std::optional<PlanOrder> parsePlanOrder(std::string_view text) {
-  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none})
+  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized})
     if (text == name(o)) return o;
   return std::nullopt;
 }
@@ -197,14 +199,6 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
 
   t0 = Clock::now();
   p.areas = decomposeAreas(p.segments, p.grids);
-  std::vector<int> order;
-  if (p.order == PlanOrder::areas) {
-    order = p.areas.order();
-    for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = p.areas.reversed[k] != 0;
-  } else {
-    order.resize(p.segments.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);
-  }
   // Reachability by region: the start's region, or the largest one's first
   // segment in travel order.
   const auto regionOf = [&](int k) { return p.grids.regionAt(p.segments[std::size_t(k)].begin()); };
@@ -213,6 +207,19 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
     p.start_region = p.grids.regionAt(p.start);
   } else {
     p.start_region = p.grids.largestRegion();
+  }
+  std::vector<int> order;
+  if (p.order == PlanOrder::areas) {
+    order = p.areas.order();
+    for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = p.areas.reversed[k] != 0;
+  } else if (p.order == PlanOrder::optimized) {
+    const OptimizedOrder o = optimizeOrder(p.segments, p.areas, p.grids, p.start_region, settings.start, settings.optimizer);
+    order = o.sequence;  // the start's region only: the filter below keeps it whole
+    for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = o.reversed[k] != 0;
+    p.tour = o.stats;
+  } else {
+    order.resize(p.segments.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);
   }
   for (int k : order)
     if (regionOf(k) == p.start_region) p.sequence.push_back(k);

@@ -6,5 +6,7 @@ climbcover_test(test_plan
     connecting_segment_test.cpp
     waypoint_test.cpp
     planner_test.cpp
+    exit_costs_test.cpp
+    tour_test.cpp
   LIBS climbcover_plan)
 target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -100,7 +100,7 @@ void expectValidPlan(const GridAssets& a, const Plan& p) {
 }  // namespace
 
 TEST(PlanOrder, NamesRoundTrip) {
-  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none}) EXPECT_EQ(parsePlanOrder(name(o)), o);
+  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized}) EXPECT_EQ(parsePlanOrder(name(o)), o);
   EXPECT_FALSE(parsePlanOrder("sorted").has_value());
 }
 
@@ -108,7 +108,7 @@ TEST(Planner, RandomGridsGiveFullCoverageOfTheReachableRegion) {
   int with_unreachable = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
     const GridAssets a = randomAssets(seed, 30 + int(seed * 7 % 50), 40 + int(seed * 17 % 80), 3 + int(seed % 9));
-    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized}) {
       for (int dj : {1, 2, 4}) {
         SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::string(name(order)) + " delta_j " +
                      std::to_string(dj));
@@ -215,9 +215,20 @@ TEST(Planner, StartCellBeginsThePath) {
   EXPECT_EQ(p.connections.front().from_segment, -1);
 }
 
+TEST(Planner, StartCellBeginsTheOptimizedPath) {
+  const GridAssets a = randomAssets(5, 60, 90, 6);
+  PlannerSettings s = withDeltaJ(2, PlanOrder::optimized);
+  const Plan free_start = plan(a, s);
+  s.start = free_start.waypoints[free_start.waypoints.size() / 2].cell;
+  const Plan p = plan(a, s);
+  expectValidPlan(a, p);
+  EXPECT_EQ(p.connections.front().from, *s.start);
+  EXPECT_EQ(p.connections.front().from_segment, -1);
+}
+
 TEST(Planner, IdenticalInputsGiveIdenticalPlans) {
   const GridAssets a = randomAssets(77, 70, 110, 8);
-  const Plan p = plan(a, withDeltaJ(2)), q = plan(a, withDeltaJ(2));
+  const Plan p = plan(a, withDeltaJ(2, PlanOrder::optimized)), q = plan(a, withDeltaJ(2, PlanOrder::optimized));
   ASSERT_EQ(p.waypoints.size(), q.waypoints.size());
   for (std::size_t n = 0; n < p.waypoints.size(); ++n) {
     EXPECT_EQ(p.waypoints[n].cell, q.waypoints[n].cell);
@@ -233,7 +244,7 @@ TEST(Planner, ThreadsDoNotChangeThePlan) {
   // each search must give the same cells and cost as the single-threaded run.
   for (unsigned seed : {3u, 19u}) {
     const GridAssets a = randomAssets(seed, 90, 160, 12);
-    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized}) {
       PlannerSettings one = withDeltaJ(1);
       one.order = order;
       one.threads = 1;
@@ -308,4 +319,24 @@ TEST(PlannerSettings, ValidationNamesTheOption) {
   GridAssets none = a;
   for (auto& l : none.label) l = label::kHatch;
   EXPECT_NE(messageOf([&] { plan(none, withDeltaJ(1)); }).find("no free cell"), std::string::npos);
+}
+
+TEST(Planner, OptimizedTourCostIsItsConnectionsCost) {
+  // The tour's cost (the model the optimiser solved, its exact part) must be
+  // what the weighted A* then draws, and no lower than its own bound.
+  for (unsigned seed : {4u, 9u, 21u}) {
+    const GridAssets a = randomAssets(seed, 80, 140, 10);
+    for (bool with_start : {false, true}) {
+      PlannerSettings s = withDeltaJ(2, PlanOrder::optimized);
+      if (with_start) s.start = plan(a, s).waypoints.back().cell;
+      const Plan p = plan(a, s);
+      expectValidPlan(a, p);
+      double sum = 0;
+      for (const ConnectingSegment& c : p.connections) sum += c.cost;
+      EXPECT_NEAR(p.tour.cost, sum, 1e-9 * (1 + sum)) << "seed " << seed;
+      EXPECT_LE(p.tour.lower_bound, p.tour.cost + 1e-9);
+      EXPECT_GT(p.tour.lower_bound, 0.0);
+      EXPECT_EQ(p.tour.clusters > 0, true);
+    }
+  }
 }

@@ -1,6 +1,8 @@
 // Benchmarks of `plan` (issue 6): every stage of the planner on the bundled
 // example at the paper's resolution and at 4, 16 and 64 times the cells,
-// and on two synthetic 10-million-cell grids, for --order areas and none;
+// and on two synthetic 10-million-cell grids, for --order areas, optimized
+// (with the tour's connecting length and cost against Algorithm 1's, and
+// its lower bound, as counters) and none;
 // plus one OpenCV connected-components pass on the same free mask, the
 // yardstick that the plan time is divided by (a ratio measured in the same
 // run holds on a loaded machine where absolute times do not).
@@ -45,8 +47,15 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
   PlanTimings sum;
   std::size_t waypoints = 0;
   int delta_j = 0;
+  PlanStatistics stats;
+  TourStatistics tour;
+  double connecting_cost = 0;
   for (auto _ : state) {
     Plan p = plan(*c->assets, s);
+    stats = p.stats;
+    tour = p.tour;
+    connecting_cost = 0;
+    for (const ConnectingSegment& cs : p.connections) connecting_cost += cs.cost;
     benchmark::DoNotOptimize(p.waypoints.data());
     sum.grids += p.timings.grids;
     sum.sampling += p.timings.sampling;
@@ -65,6 +74,17 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
   state.counters["cells"] = double(c->assets->geometry.cells());
   state.counters["waypoints"] = double(waypoints);
   state.counters["delta_j"] = delta_j;
+  // The tour's quality (issue 14), the same every iteration: the three
+  // orders side by side in one run.
+  state.counters["connecting_m"] = stats.connecting_length_m;
+  state.counters["path_m"] = stats.path_length_m;
+  state.counters["connecting_cost"] = connecting_cost;
+  if (order == PlanOrder::optimized) {
+    state.counters["lower_bound"] = tour.lower_bound;
+    state.counters["tour_clusters"] = double(tour.clusters);
+    state.counters["tour_settled"] = double(tour.expanded);
+    state.counters["tour_moves"] = double(tour.iterations);
+  }
 }
 
 // The connections of one plan replayed on a fresh ConnectionPlanner, to
@@ -72,7 +92,9 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order) {
 // work (expansions growing faster than cells) from dearer work (cache
 // misses on a state array that no longer fits the caches).
 void expansionsBench(benchmark::State& state, const Case* c) {
-  const Plan p = plan(*c->assets, PlannerSettings{});
+  PlannerSettings areas;
+  areas.order = PlanOrder::areas;  // the connections of Algorithm 1, as before optimized became the default
+  const Plan p = plan(*c->assets, areas);
   std::size_t expanded = 0;
   std::vector<CellIndex> between;
   for (auto _ : state) {
@@ -168,7 +190,7 @@ int main(int argc, char** argv) {
     for (const Case& c : cases) {
       const bool big = c.assets->geometry.cells() > 1'000'000;
       const double min_time = quick ? 0.05 : (big ? 0.01 : 0.3);
-      for (PlanOrder o : {PlanOrder::areas, PlanOrder::none}) {
+      for (PlanOrder o : {PlanOrder::areas, PlanOrder::optimized, PlanOrder::none}) {
         // --order none on 10 M cells is the paper's baseline at a size where
         // one plan takes 15 s to 2 min: left out, the example sizes show the ratio.
         if (o == PlanOrder::none && big) continue;

@@ -23,6 +23,7 @@
 #include "climbcover/plan/area.hpp"
 #include "climbcover/plan/connecting_segment.hpp"
 #include "climbcover/plan/inspection_segment.hpp"
+#include "climbcover/plan/optimized_order.hpp"
 #include "climbcover/plan/traversability.hpp"
 #include "climbcover/plan/waypoint.hpp"
 
@@ -31,6 +32,7 @@ namespace climbcover {
 enum class PlanOrder : std::uint8_t {
   areas,  // Algorithm 1: by areas, boustrophedon inside each (the paper's method)
   none,   // the paper's "without sorting by areas": sampling order, all in ascending i
+  optimized,  // areas as clusters of a GTSP: order, entry corner and direction chosen (optimized_order.hpp)
 };
 std::string_view name(PlanOrder order);
 std::optional<PlanOrder> parsePlanOrder(std::string_view text);
@@ -38,7 +40,8 @@ std::optional<PlanOrder> parsePlanOrder(std::string_view text);
 struct PlannerSettings {
   double sensor_width = 0.8;           // l_sensor in metres (--sensor-width)
   std::optional<int> delta_j;          // --delta-j: overrides floor(l_sensor / (2 dz))
-  PlanOrder order = PlanOrder::areas;  // --order
+  PlanOrder order = PlanOrder::optimized;  // --order
+  OrderSettings optimizer;                 // for --order optimized
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
   // Threads for the connections (independent A* searches, each thread with
@@ -76,7 +79,7 @@ struct PlanTimings {  // milliseconds, steady_clock
 };
 
 struct Plan {
-  PlanOrder order = PlanOrder::areas;
+  PlanOrder order = PlanOrder::optimized;
   int delta_j = 0;
   double sensor_width = 0;  // as given (delta_j may override it)
   Traversability grids;
@@ -91,6 +94,7 @@ struct Plan {
   int start_region = 0;
   std::vector<Waypoint> waypoints;  // the path P, in travel order
   PlanStatistics stats;
+  TourStatistics tour;  // --order optimized only: the tour's cost and its lower bound
   PlanTimings timings;
 };
 

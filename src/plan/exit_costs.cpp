@@ -1,0 +1,120 @@
+#include "climbcover/plan/exit_costs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "bucket_queue.hpp"
+
+namespace climbcover {
+namespace {
+
+constexpr int kDi[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+constexpr int kDj[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
+const double kLen[8] = {M_SQRT2, 1.0, M_SQRT2, 1.0, 1.0, M_SQRT2, 1.0, M_SQRT2};
+// f-width of one bucket of the open list (bucket_queue.hpp). A* only pops
+// f over the detour, but a Dijkstra pops every cost from 0 to its radius
+// (hundreds of units): ConnectionPlanner's 0.002 left it scanning about 15
+// empty buckets per settled cell. The pop order does not depend on it.
+constexpr double kBucketWidth = 0.01;
+
+}  // namespace
+
+bool MultiTargetSearch::Worse::operator()(const Node& a, const Node& b) const {
+  if (a.g != b.g) return a.g > b.g;
+  return a.idx > b.idx;
+}
+
+MultiTargetSearch::MultiTargetSearch(const GridGeometry& geometry, const std::vector<std::uint8_t>& free)
+    : geometry_(geometry), width_(std::size_t(geometry.j_max) + 2) {
+  if (free.size() != geometry.cells()) throw std::invalid_argument("MultiTargetSearch: mask does not match the grid");
+  const std::size_t height = std::size_t(geometry.i_max) + 2;
+  if (height * width_ >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("MultiTargetSearch: grid too large for 32-bit cell indices");
+  state_.assign(height * width_, CellState{0.0, 0, kBlocked});
+  for (int i = 0; i < geometry.i_max; ++i)
+    for (int j = 0; j < geometry.j_max; ++j)
+      if (free[geometry.index(i, j)]) state_[(std::size_t(i) + 1) * width_ + std::size_t(j) + 1].target = kFree;
+  weight_.assign(height, 0.0);
+  for (int i = 0; i < geometry.i_max; ++i) weight_[std::size_t(i) + 1] = 1.0 + std::fabs(std::cos(geometry.theta(i)));
+  for (int k = 0; k < 8; ++k) offset_[k] = std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width_) + kDj[k];
+  open_ = std::make_unique<OpenList>(kBucketWidth);
+}
+
+MultiTargetSearch::~MultiTargetSearch() = default;
+
+void MultiTargetSearch::setTargets(const std::vector<CellIndex>& cells, const std::vector<int>& groups) {
+  if (cells.size() != groups.size()) throw std::invalid_argument("MultiTargetSearch: one group per target");
+  for (CellState& c : state_)
+    if (c.target >= 0) c.target = kFree;
+  groups_ = groups;
+  group_size_.clear();
+  for (std::size_t t = 0; t < cells.size(); ++t) {
+    const CellIndex c = cells[t];
+    if (!geometry_.inside(c.i, c.j) || state_[padded(c)].target == kBlocked || groups[t] < 0)
+      throw std::invalid_argument("MultiTargetSearch: targets must be free cells with a group");
+    std::int32_t& slot = state_[padded(c)].target;
+    if (slot >= 0) throw std::invalid_argument("MultiTargetSearch: two targets on one cell");
+    slot = std::int32_t(t);
+    if (std::size_t(groups[t]) >= group_size_.size()) group_size_.resize(std::size_t(groups[t]) + 1, 0);
+    ++group_size_[std::size_t(groups[t])];
+  }
+}
+
+void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out) {
+  if (!geometry_.inside(source.i, source.j) || state_[padded(source)].target == kBlocked)
+    throw std::invalid_argument("MultiTargetSearch: the source must be a free cell");
+  out.cost.assign(groups_.size(), std::numeric_limits<double>::infinity());
+  out.radius = 0;
+  out.complete = false;
+  out.expanded = 0;
+  if (++generation_ == 0) {  // after 2^32 searches the stamps restart once
+    for (CellState& c : state_) c.stamp = 0;
+    generation_ = 1;
+  }
+  const std::uint32_t gen = generation_;
+  std::vector<std::uint32_t> left = group_size_;  // targets not yet settled, per group
+  std::size_t targets_left = groups_.size(), groups_done = 0;
+  OpenList& open = *open_;
+  open.reset(0.0);
+  const std::uint32_t s = padded(source);
+  state_[s].g = 0;
+  state_[s].stamp = gen;
+  open.push({0.0, 0.0, s, source.i + 1});
+  Node n{};
+  while (targets_left > 0) {
+    if (!open.pop(n)) {
+      out.complete = true;
+      break;
+    }
+    if (n.g > state_[n.idx].g) continue;  // stale
+    ++out.expanded;
+    out.radius = n.g;
+    const std::int32_t t = state_[n.idx].target;
+    if (t >= 0 && out.cost[std::size_t(t)] == std::numeric_limits<double>::infinity()) {
+      out.cost[std::size_t(t)] = n.g;
+      --targets_left;
+      const int grp = groups_[std::size_t(t)];
+      // A group counts once its first target is settled: its other targets
+      // (an area's far corners) may lie well beyond the nearest groups.
+      if (left[std::size_t(grp)]-- == group_size_[std::size_t(grp)] && grp != own_group && groups_wanted > 0 &&
+          ++groups_done >= groups_wanted)
+        break;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
+      CellState& c = state_[nb];
+      if (c.target == kBlocked) continue;
+      const int nr = n.row + kDi[k];
+      const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];
+      if (c.stamp == gen && gn >= c.g) continue;
+      c.g = gn;
+      c.stamp = gen;
+      open.push({gn, gn, nb, nr});
+    }
+  }
+  if (targets_left == 0) out.complete = true;
+}
+
+}  // namespace climbcover

@@ -1,0 +1,210 @@
+#include "climbcover/plan/optimized_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "climbcover/plan/connecting_segment.hpp"
+#include "climbcover/plan/exit_costs.hpp"
+
+namespace climbcover {
+namespace {
+
+// Option o = 2 * end + side: end 0 enters at the first run, 1 at the last;
+// side 0 enters a run at its lower end (i_first, travelling +theta), 1 at
+// its upper end.
+int optionEnd(int o) { return o / 2; }
+int optionSide(int o) { return o % 2; }
+
+CellIndex corner(const InspectionSegment& s, int side) { return {side == 0 ? s.i_first : s.i_last, s.j}; }
+
+// The runs of cluster `runs` in option o's order, with whether each is
+// travelled reversed (from i_last down).
+void sweep(const std::vector<int>& runs, int o, std::vector<int>& order, std::vector<std::uint8_t>& reversed) {
+  order = runs;
+  if (optionEnd(o) == 1) std::reverse(order.begin(), order.end());
+  reversed.resize(order.size());
+  for (std::size_t t = 0; t < order.size(); ++t) reversed[t] = std::uint8_t((optionSide(o) ^ int(t & 1)) != 0);
+}
+
+CellIndex beginOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_last, s.j} : CellIndex{s.i_first, s.j}; }
+CellIndex endOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_first, s.j} : CellIndex{s.i_last, s.j}; }
+
+constexpr double kGuess = 1.3;
+
+double euclid(CellIndex a, CellIndex b) { return std::hypot(double(a.i - b.i), double(a.j - b.j)); }
+
+}  // namespace
+
+OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                           const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                           const OrderSettings& settings) {
+  OrderModel m;
+  // Clusters: each area's segments of the region, in ascending j. An area
+  // whose segments leave the region and come back (not seen, but cheap to
+  // allow) gives one cluster per stretch, since the sweep cannot join them.
+  for (const Area& a : areas.areas) {
+    std::vector<int> run;
+    for (int k : a.segments) {
+      if (grids.regionAt(segments[std::size_t(k)].begin()) == region) {
+        run.push_back(k);
+      } else if (!run.empty()) {
+        m.runs.push_back(std::move(run));
+        run.clear();
+      }
+    }
+    if (!run.empty()) m.runs.push_back(std::move(run));
+  }
+  const std::size_t n = m.runs.size();
+  TourProblem& p = m.problem;
+  p.clusters.resize(n);
+  std::vector<int> portal_cluster;
+  std::map<std::pair<int, int>, int> portal_of;  // cell -> portal, within one cluster's corners
+  std::vector<std::array<int, 4>> corners(n);    // per cluster, per option's entry corner (2 * end + side)
+  for (std::size_t c = 0; c < n; ++c) {
+    portal_of.clear();
+    for (int o = 0; o < 4; ++o) {
+      const InspectionSegment& s = segments[std::size_t(optionEnd(o) == 0 ? m.runs[c].front() : m.runs[c].back())];
+      const CellIndex cell = corner(s, optionSide(o));
+      auto [it, fresh] = portal_of.emplace(std::make_pair(cell.i, cell.j), int(m.cells.size()));
+      if (fresh) {
+        m.cells.push_back(cell);
+        portal_cluster.push_back(int(c));
+      }
+      corners[c][std::size_t(o)] = it->second;
+    }
+  }
+  p.portals = m.cells.size();
+
+  // Options and internal costs (A*, as the connections will be drawn).
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  std::vector<int> order;
+  std::vector<std::uint8_t> rev;
+  std::vector<CellIndex> between;
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::size_t runs = m.runs[c].size();
+    for (int o = 0; o < 4; ++o) {
+      TourOption& opt = p.clusters[c][std::size_t(o)];
+      opt.entry = corners[c][std::size_t(o)];
+      // Exit: the other end's corner, on the side the parity gives.
+      const int exit_end = 1 - optionEnd(o), exit_side = optionSide(o) ^ int(runs & 1);
+      opt.exit = corners[c][std::size_t(2 * exit_end + exit_side)];
+      sweep(m.runs[c], o, order, rev);
+      opt.internal = 0;
+      for (std::size_t t = 0; t + 1 < order.size(); ++t) {
+        double cost = 0;
+        if (!astar.connect(endOf(segments[std::size_t(order[t])], rev[t]),
+                           beginOf(segments[std::size_t(order[t + 1])], rev[t + 1]), between, cost))
+          throw std::logic_error("optimizeOrder: an area's segments are not connected");
+        opt.internal += cost;
+      }
+    }
+  }
+
+  // The matrix: one truncated multi-target search per portal.
+  p.cost.assign(p.portals * p.portals, 0.0);
+  m.exact.assign(p.portals * p.portals, 0);
+  m.bound.assign(p.portals * p.portals, 0.0);
+  MultiTargetSearch search(grids.geometry, grids.free);
+  search.setTargets(m.cells, portal_cluster);
+  MultiTargetSearch::Result r;
+  for (std::size_t a = 0; a < p.portals; ++a) {
+    search.search(m.cells[a], portal_cluster[a], settings.neighbours, r);
+    ++m.stats.searches;
+    m.stats.expanded += r.expanded;
+    for (std::size_t b = 0; b < p.portals; ++b) {
+      const bool known = r.cost[b] != std::numeric_limits<double>::infinity();
+      const double bound = std::max(r.radius, euclid(m.cells[a], m.cells[b]));
+      m.bound[a * p.portals + b] = known ? r.cost[b] : bound;
+      // For the solver, a guess rather than the bound: an optimistic cost
+      // draws every tour to the pairs it does not know, and each one costs
+      // a round of A* and solving. Long connections cost about 1.3 times
+      // their Euclidean length (w between 1 and 2, detours).
+      p.cost[a * p.portals + b] = known ? r.cost[b] : std::max(r.radius, kGuess * euclid(m.cells[a], m.cells[b]));
+      m.exact[a * p.portals + b] = known ? 1 : 0;
+    }
+  }
+  if (start) {
+    search.search(*start, -1, 0, r);
+    ++m.stats.searches;
+    m.stats.expanded += r.expanded;
+    p.start_cost = r.cost;
+    for (double x : p.start_cost)
+      if (x == std::numeric_limits<double>::infinity())
+        throw std::logic_error("optimizeOrder: the start cannot reach an area of its region");
+  }
+  m.stats.clusters = n;
+  m.stats.portals = p.portals;
+  return m;
+}
+
+OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                             const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                             const OrderSettings& settings) {
+  OrderModel m = buildOrderModel(segments, areas, grids, region, start, settings);
+  TourProblem& p = m.problem;
+  OptimizedOrder out;
+  out.stats = m.stats;
+  out.reversed.assign(segments.size(), 0);
+  if (p.clusters.empty()) return out;
+
+  // Seed: Algorithm 1's order (clusters come in area order).
+  std::vector<int> seed(p.clusters.size());
+  for (std::size_t c = 0; c < seed.size(); ++c) seed[c] = int(c);
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  std::vector<CellIndex> between;
+  Tour tour;
+  TourReport report;
+  for (;;) {
+    TourSettings ts = settings.tour;
+    if (out.stats.rounds > 0) ts.restarts = 0;  // improve the last tour, now with exact costs where it needed them
+    ts.max_iterations = settings.tour.max_iterations > out.stats.iterations
+                            ? settings.tour.max_iterations - out.stats.iterations
+                            : 0;
+    tour = solveTour(p, seed, ts, &report);
+    ++out.stats.rounds;
+    out.stats.iterations += report.iterations;
+    out.stats.converged = report.converged;
+    // Plan exactly every pair the tour uses whose cost is only a guess.
+    std::size_t fixed = 0;
+    for (std::size_t k = 1; k < tour.order.size(); ++k) {
+      const int a = p.clusters[std::size_t(tour.order[k - 1])][std::size_t(tour.option[k - 1])].exit;
+      const int b = p.clusters[std::size_t(tour.order[k])][std::size_t(tour.option[k])].entry;
+      const std::size_t ab = std::size_t(a) * p.portals + std::size_t(b);
+      if (m.exact[ab]) continue;
+      double cost = 0;
+      if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
+        throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+      p.cost[ab] = m.bound[ab] = cost;
+      m.exact[ab] = 1;
+      ++fixed;
+    }
+    out.stats.exact_pairs += fixed;
+    if (fixed == 0) break;
+    seed = tour.order;
+    if (out.stats.rounds >= settings.max_rounds) {  // the tour's cost is now exact; keep it
+      tour.cost = tourCost(p, tour);
+      break;
+    }
+  }
+  out.stats.cost = tour.cost;
+  TourProblem bounds = p;
+  bounds.cost = m.bound;
+  out.stats.lower_bound = tourLowerBound(bounds);
+
+  std::vector<int> order;
+  std::vector<std::uint8_t> rev;
+  for (std::size_t k = 0; k < tour.order.size(); ++k) {
+    sweep(m.runs[std::size_t(tour.order[k])], tour.option[k], order, rev);
+    for (std::size_t t = 0; t < order.size(); ++t) {
+      out.sequence.push_back(order[t]);
+      out.reversed[std::size_t(order[t])] = rev[t];
+    }
+  }
+  out.start = start ? *start : beginOf(segments[std::size_t(out.sequence.front())], out.reversed[std::size_t(out.sequence.front())] != 0);
+  return out;
+}
+
+}  // namespace climbcover

@@ -1,0 +1,416 @@
+#include "climbcover/plan/tour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace climbcover {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Visit {
+  int c, o;
+};
+
+class Search {
+ public:
+  Search(const TourProblem& p, const TourSettings& s, TourReport& r) : p_(p), settings_(s), report_(r) {
+    rev_.resize(p.clusters.size());
+    for (std::size_t c = 0; c < p.clusters.size(); ++c)
+      for (int o = 0; o < 4; ++o) rev_[c][std::size_t(o)] = p.reversedOption(c, o);
+  }
+
+  int entry(const Visit& v) const { return p_.clusters[std::size_t(v.c)][std::size_t(v.o)].entry; }
+  int exit(const Visit& v) const { return p_.clusters[std::size_t(v.c)][std::size_t(v.o)].exit; }
+  double internal(const Visit& v) const { return p_.clusters[std::size_t(v.c)][std::size_t(v.o)].internal; }
+  int rev(const Visit& v) const { return rev_[std::size_t(v.c)][std::size_t(v.o)]; }
+  // Cost of going from a (nullptr: the start) into b (nullptr: the end).
+  double link(const Visit* a, const Visit* b) const {
+    if (!b) return 0.0;
+    if (!a) return p_.startEdge(entry(*b));
+    return p_.edge(exit(*a), entry(*b));
+  }
+  double cost(const std::vector<Visit>& t) const {
+    double sum = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) sum += link(k ? &t[k - 1] : nullptr, &t[k]) + internal(t[k]);
+    return sum;
+  }
+  bool spent() const { return report_.iterations >= settings_.max_iterations; }
+
+  // The options of a fixed order, optimally (Viterbi over 4 per cluster).
+  void chooseOptions(std::vector<Visit>& t) const {
+    const std::size_t n = t.size();
+    if (n == 0) return;
+    std::vector<std::array<double, 4>> best(n);
+    std::vector<std::array<int, 4>> from(n);
+    for (int o = 0; o < 4; ++o) {
+      const Visit v{t[0].c, o};
+      best[0][std::size_t(o)] = link(nullptr, &v) + internal(v);
+    }
+    for (std::size_t k = 1; k < n; ++k)
+      for (int o = 0; o < 4; ++o) {
+        const Visit v{t[k].c, o};
+        double b = kInf;
+        int arg = 0;
+        for (int q = 0; q < 4; ++q) {
+          const Visit u{t[k - 1].c, q};
+          const double x = best[k - 1][std::size_t(q)] + link(&u, &v);
+          if (x < b) b = x, arg = q;
+        }
+        best[k][std::size_t(o)] = b + internal(v);
+        from[k][std::size_t(o)] = arg;
+      }
+    int o = int(std::min_element(best[n - 1].begin(), best[n - 1].end()) - best[n - 1].begin());
+    for (std::size_t k = n; k-- > 0;) {
+      t[k].o = o;
+      o = from[k][std::size_t(o)];
+    }
+  }
+
+  // 2-opt: t[i..j] reversed, each cluster run backwards. First improvement.
+  bool twoOpt(std::vector<Visit>& t) {
+    const std::size_t n = t.size();
+    bool improved = false;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (spent()) return improved;
+        ++report_.iterations;
+        std::vector<Visit>& b = scratch_;
+        b.assign(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(j) + 1);
+        std::reverse(b.begin(), b.end());
+        bool ok = true;
+        for (Visit& v : b) {
+          const int r = rev(v);
+          if (r < 0) ok = false;
+          v.o = r;
+        }
+        if (!ok) continue;
+        const Visit* before = i ? &t[i - 1] : nullptr;
+        const Visit* after = j + 1 < n ? &t[j + 1] : nullptr;
+        double old_cost = link(before, &t[i]) + link(&t[j], after), new_cost = link(before, &b.front()) + link(&b.back(), after);
+        for (std::size_t k = i; k <= j; ++k) old_cost += internal(t[k]) + (k < j ? link(&t[k], &t[k + 1]) : 0.0);
+        for (std::size_t k = 0; k < b.size(); ++k) new_cost += internal(b[k]) + (k + 1 < b.size() ? link(&b[k], &b[k + 1]) : 0.0);
+        if (new_cost < old_cost - 1e-9 * (1.0 + std::fabs(old_cost))) {
+          std::copy(b.begin(), b.end(), t.begin() + std::ptrdiff_t(i));
+          improved = true;  // and scan on from here: restarting at i = 0 costs O(n^2) per move
+        }
+      }
+    return improved;
+  }
+
+  // Or-opt: t[i..i+len) moved to another place, forwards or backwards.
+  // After a move the scan goes on with the next block.
+  bool orOpt(std::vector<Visit>& t) {
+    const std::size_t n = t.size();
+    bool improved = false;
+    for (std::size_t len = 1; len <= 3 && len < n; ++len)
+      for (std::size_t i = 0; i + len <= n && !spent(); ++i) improved = moveBlock(t, len, i) || improved;
+    return improved;
+  }
+
+  bool moveBlock(std::vector<Visit>& t, std::size_t len, std::size_t i) {
+    const std::size_t n = t.size();
+    const Visit* before = i ? &t[i - 1] : nullptr;
+    const Visit* after = i + len < n ? &t[i + len] : nullptr;
+    double removed = link(before, &t[i]) + link(&t[i + len - 1], after) - link(before, after);
+    // A single cluster is tried with each of its 4 options (a node move and
+    // a direction flip at once); a longer block forwards and backwards.
+    const int variants = len == 1 ? 4 : 2;
+    for (int dir = 0; dir < variants; ++dir) {
+      std::vector<Visit> b(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(i + len));
+      double inside_old = 0, inside_new = 0;
+      for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_old += link(&b[k], &b[k + 1]);
+      for (const Visit& v : b) inside_old += internal(v);
+      if (len == 1) {
+        b[0].o = dir;
+      } else if (dir == 1) {
+        std::reverse(b.begin(), b.end());
+        bool ok = true;
+        for (Visit& v : b) {
+          const int r = rev(v);
+          if (r < 0) ok = false;
+          v.o = r;
+        }
+        if (!ok) continue;
+      }
+      for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_new += link(&b[k], &b[k + 1]);
+      for (const Visit& v : b) inside_new += internal(v);
+      // Insert between rest[q-1] and rest[q], rest = t without the block.
+      const std::size_t m = n - len;
+      for (std::size_t q = 0; q <= m; ++q) {
+        if (q == i && (len == 1 ? dir == t[i].o : dir == 0)) continue;  // back where it was
+        if (spent()) return false;
+        ++report_.iterations;
+        const auto rest = [&](std::size_t x) -> const Visit* { return &t[x < i ? x : x + len]; };
+        const Visit* a = q ? rest(q - 1) : nullptr;
+        const Visit* z = q < m ? rest(q) : nullptr;
+        const double added = link(a, &b.front()) + link(&b.back(), z) - link(a, z);
+        const double delta = added - removed + inside_new - inside_old;
+        if (delta < -1e-9 * (1.0 + std::fabs(removed))) {
+          std::vector<Visit> next;
+          next.reserve(n);
+          for (std::size_t x = 0; x < m; ++x) {
+            if (x == q) next.insert(next.end(), b.begin(), b.end());
+            next.push_back(*rest(x));
+          }
+          if (q == m) next.insert(next.end(), b.begin(), b.end());
+          t.swap(next);
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Iterated local search: from the best tour, a deterministic random
+  // double bridge (three cuts, the middle stretches swapped), then local
+  // search; kept when cheaper. Escapes the local optima of 2-opt and Or-opt.
+  void kick(std::vector<Visit>& best) {
+    const std::size_t n = best.size();
+    if (n < 4) return;
+    std::mt19937 rng(12345);
+    double best_cost = cost(best);
+    for (std::size_t k = 0; k < settings_.kicks && !spent(); ++k) {
+      std::size_t cut[3];
+      for (std::size_t& c : cut) c = 1 + rng() % (n - 1);
+      std::sort(cut, cut + 3);
+      if (cut[0] == cut[1] || cut[1] == cut[2]) continue;
+      std::vector<Visit> t;
+      t.reserve(n);
+      t.insert(t.end(), best.begin(), best.begin() + std::ptrdiff_t(cut[0]));
+      t.insert(t.end(), best.begin() + std::ptrdiff_t(cut[1]), best.begin() + std::ptrdiff_t(cut[2]));
+      t.insert(t.end(), best.begin() + std::ptrdiff_t(cut[0]), best.begin() + std::ptrdiff_t(cut[1]));
+      t.insert(t.end(), best.begin() + std::ptrdiff_t(cut[2]), best.end());
+      improve(t);
+      const double c = cost(t);
+      if (c < best_cost - 1e-9 * (1.0 + std::fabs(best_cost))) best_cost = c, best = t;
+    }
+  }
+
+  void improve(std::vector<Visit>& t) {
+    double current = kInf;
+    for (;;) {
+      chooseOptions(t);
+      const double c = cost(t);
+      // Rounding can make a move look like a gain that the exact sum does
+      // not confirm: stop rather than cycle.
+      if (!(c < current - 1e-12 * (1.0 + std::fabs(c)))) break;
+      current = c;
+      bool moved = false;
+      while (!spent() && orOpt(t)) moved = true;
+      while (!spent() && twoOpt(t)) moved = true;
+      if (!moved) break;
+    }
+    if (spent()) report_.converged = false;
+  }
+
+  std::vector<Visit> nearestNeighbour(int first) const {
+    const std::size_t n = p_.clusters.size();
+    std::vector<std::uint8_t> used(n, 0);
+    std::vector<Visit> t;
+    Visit v{first, 0};
+    double b = kInf;
+    for (int o = 0; o < 4; ++o) {
+      const Visit u{first, o};
+      const double x = link(nullptr, &u) + internal(u);
+      if (x < b) b = x, v = u;
+    }
+    t.push_back(v);
+    used[std::size_t(first)] = 1;
+    while (t.size() < n) {
+      Visit best{-1, 0};
+      b = kInf;
+      for (std::size_t c = 0; c < n; ++c) {
+        if (used[c]) continue;
+        for (int o = 0; o < 4; ++o) {
+          const Visit u{int(c), o};
+          const double x = link(&t.back(), &u) + internal(u);
+          if (x < b || best.c < 0) b = x, best = u;
+        }
+      }
+      used[std::size_t(best.c)] = 1;
+      t.push_back(best);
+    }
+    return t;
+  }
+
+ private:
+  const TourProblem& p_;
+  const TourSettings& settings_;
+  TourReport& report_;
+  std::vector<std::array<int, 4>> rev_;
+  std::vector<Visit> scratch_;
+};
+
+}  // namespace
+
+int TourProblem::reversedOption(std::size_t c, int o) const {
+  const TourOption& x = clusters[c][std::size_t(o)];
+  for (int r = 0; r < 4; ++r) {
+    const TourOption& y = clusters[c][std::size_t(r)];
+    if (y.entry == x.exit && y.exit == x.entry) return r;
+  }
+  return -1;
+}
+
+double tourCost(const TourProblem& p, const Tour& t) {
+  double sum = 0;
+  for (std::size_t k = 0; k < t.order.size(); ++k) {
+    const TourOption& v = p.clusters[std::size_t(t.order[k])][std::size_t(t.option[k])];
+    if (k == 0) {
+      sum += p.startEdge(v.entry);
+    } else {
+      const TourOption& u = p.clusters[std::size_t(t.order[k - 1])][std::size_t(t.option[k - 1])];
+      sum += p.edge(u.exit, v.entry);
+    }
+    sum += v.internal;
+  }
+  return sum;
+}
+
+Tour solveTour(const TourProblem& p, const std::vector<int>& seed, const TourSettings& settings, TourReport* report) {
+  TourReport local;
+  TourReport& r = report ? *report : local;
+  r = {};
+  const std::size_t n = p.clusters.size();
+  Tour out;
+  if (n == 0) return out;
+  if (p.cost.size() != p.portals * p.portals || (!p.start_cost.empty() && p.start_cost.size() != p.portals))
+    throw std::invalid_argument("solveTour: the cost matrix does not match the portals");
+  Search s(p, settings, r);
+  std::vector<std::vector<Visit>> starts;
+  if (seed.size() == n) {
+    std::vector<Visit> t;
+    for (int c : seed) t.push_back({c, 0});
+    starts.push_back(std::move(t));
+  }
+  // Small problems (up to 16 clusters) start from every cluster: cheap, and
+  // it is where a handful of constructions most often share one local optimum.
+  std::size_t nn = starts.empty() ? std::max<std::size_t>(1, settings.restarts) : settings.restarts;
+  if (n <= 16 && settings.restarts > 0) nn = n;
+  nn = std::min(n, nn);
+  for (std::size_t k = 0; k < nn; ++k) starts.push_back(s.nearestNeighbour(int(k * n / nn)));
+  std::vector<Visit> best;
+  double best_cost = kInf;
+  for (std::vector<Visit>& t : starts) {
+    s.improve(t);
+    const double c = s.cost(t);
+    if (c < best_cost) best_cost = c, best = t;
+  }
+  s.kick(best);
+  for (const Visit& v : best) {
+    out.order.push_back(v.c);
+    out.option.push_back(v.o);
+  }
+  out.cost = tourCost(p, out);
+  return out;
+}
+
+double tourLowerBound(const TourProblem& p) {
+  const std::size_t n = p.clusters.size(), m = p.portals;
+  if (n == 0) return 0;
+  std::vector<int> owner_entry(m, -1), owner_exit(m, -1);
+  for (std::size_t c = 0; c < n; ++c)
+    for (const TourOption& o : p.clusters[c]) {
+      owner_entry[std::size_t(o.entry)] = int(c);
+      owner_exit[std::size_t(o.exit)] = int(c);
+    }
+  // Cheapest way into each entry portal, and out of each exit portal, from
+  // or to another cluster.
+  std::vector<double> in(m, kInf), out(m, kInf);
+  for (std::size_t a = 0; a < m; ++a) {
+    if (owner_exit[a] < 0) continue;
+    for (std::size_t b = 0; b < m; ++b) {
+      if (owner_entry[b] < 0 || owner_entry[b] == owner_exit[a]) continue;
+      const double x = p.cost[a * m + b];
+      in[b] = std::min(in[b], x);
+      out[a] = std::min(out[a], x);
+    }
+  }
+  const bool fixed = !p.start_cost.empty();
+  double min_start = kInf;
+  if (fixed)
+    for (std::size_t b = 0; b < m; ++b)
+      if (owner_entry[b] >= 0) {
+        in[b] = std::min(in[b], p.start_cost[b]);
+        min_start = std::min(min_start, p.start_cost[b]);
+      }
+  double sum_in = 0, sum_out = 0, spare_in = 0, spare_out = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    double a_in = kInf, a_out = kInf, b = kInf;
+    for (const TourOption& o : p.clusters[c]) {
+      b = std::min(b, o.internal);
+      a_in = std::min(a_in, o.internal + in[std::size_t(o.entry)]);
+      a_out = std::min(a_out, o.internal + out[std::size_t(o.exit)]);
+    }
+    if (n == 1) a_in = fixed ? a_in : b, a_out = b;
+    sum_in += a_in;
+    sum_out += a_out;
+    spare_in = std::max(spare_in, a_in - b);
+    spare_out = std::max(spare_out, a_out - b);
+  }
+  // Free start: one cluster is entered from nowhere; always one is left to
+  // nowhere (the last), and a fixed start adds its own edge.
+  const double lb_in = fixed ? sum_in : sum_in - spare_in;
+  const double lb_out = sum_out - spare_out + (fixed ? min_start : 0.0);
+  return n == 1 ? lb_in : std::max(lb_in, lb_out);
+}
+
+Tour exactTour(const TourProblem& p) {
+  const std::size_t n = p.clusters.size();
+  Tour out;
+  if (n == 0) return out;
+  if (n > 16) throw std::invalid_argument("exactTour: more than 16 clusters");
+  const std::size_t full = (std::size_t(1) << n) - 1, states = n * 4;
+  std::vector<double> dp((full + 1) * states, kInf);
+  std::vector<std::int16_t> from((full + 1) * states, -1);
+  for (std::size_t c = 0; c < n; ++c)
+    for (int o = 0; o < 4; ++o) {
+      const TourOption& v = p.clusters[c][std::size_t(o)];
+      dp[(std::size_t(1) << c) * states + c * 4 + std::size_t(o)] = p.startEdge(v.entry) + v.internal;
+    }
+  for (std::size_t mask = 1; mask <= full; ++mask)
+    for (std::size_t s = 0; s < states; ++s) {
+      const double here = dp[mask * states + s];
+      if (here == kInf) continue;
+      const std::size_t c = s / 4;
+      const TourOption& u = p.clusters[c][s % 4];
+      for (std::size_t d = 0; d < n; ++d) {
+        if (mask & (std::size_t(1) << d)) continue;
+        const std::size_t next = mask | (std::size_t(1) << d);
+        for (int o = 0; o < 4; ++o) {
+          const TourOption& v = p.clusters[d][std::size_t(o)];
+          const double x = here + p.edge(u.exit, v.entry) + v.internal;
+          double& slot = dp[next * states + d * 4 + std::size_t(o)];
+          if (x < slot) {
+            slot = x;
+            from[next * states + d * 4 + std::size_t(o)] = std::int16_t(s);
+          }
+        }
+      }
+    }
+  std::size_t s = 0;
+  for (std::size_t k = 1; k < states; ++k)
+    if (dp[full * states + k] < dp[full * states + s]) s = k;
+  std::size_t mask = full;
+  std::vector<int> order, option;
+  for (;;) {
+    order.push_back(int(s / 4));
+    option.push_back(int(s % 4));
+    const std::int16_t f = from[mask * states + s];
+    mask &= ~(std::size_t(1) << (s / 4));
+    if (f < 0) break;
+    s = std::size_t(f);
+  }
+  std::reverse(order.begin(), order.end());
+  std::reverse(option.begin(), option.end());
+  out.order = order;
+  out.option = option;
+  out.cost = tourCost(p, out);
+  return out;
+}
+
+}  // namespace climbcover
