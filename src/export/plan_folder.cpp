@@ -92,6 +92,12 @@ PlanFolder loadPlanFolder(const fs::path& plan_dir, const fs::path& assets_overr
   // it back explicitly yields the same plan (the start region and the first
   // segment are the same).
   f.settings.start = CellIndex{field<int>(start, "i", json_file), field<int>(start, "j", json_file)};
+  // Except for an optimized tour that chose its own start: given back, the
+  // start would become a fixed one and the tour could change.
+  if (*order == PlanOrder::optimized) {
+    if (const auto t = j.find("tour"); t != j.end() && t->is_object() && t->value("free_start", false))
+      f.settings.start.reset();
+  }
 
   try {
     f.plan = plan(f.assets, f.settings);

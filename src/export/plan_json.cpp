@@ -48,7 +48,8 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
                  {"lower_bound", t.lower_bound},
                  {"gap", t.lower_bound > 0 ? t.cost / t.lower_bound - 1.0 : 0.0},
                  {"iterations", t.iterations},
-                 {"converged", t.converged}};
+                 {"converged", t.converged},
+                 {"free_start", t.free_start}};
   }
   if (options.timings) {
     const PlanTimings& t = p.timings;

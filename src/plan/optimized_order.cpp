@@ -136,6 +136,7 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
         throw std::logic_error("optimizeOrder: the start cannot reach an area of its region");
   }
   m.stats.clusters = n;
+  m.stats.free_start = !start;
   m.stats.portals = p.portals;
   return m;
 }

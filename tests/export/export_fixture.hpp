@@ -28,6 +28,7 @@ inline Plan exportPlan(const GridAssets& a) {
   PlannerSettings s;
   s.delta_j = 1;
   s.start = CellIndex{20, 5};
+  s.order = PlanOrder::areas;  // the paper's order: these tests predate --order optimized
   return plan(a, s);
 }
 

@@ -56,7 +56,7 @@ void expectSamePath(const Plan& a, const Plan& b) {
 }  // namespace
 
 TEST(PlanFolder, ReplansExactlyForBothOrdersWithAndWithoutAStart) {
-  for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+  for (PlanOrder order : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized}) {
     for (bool given_start : {false, true}) {
       Project pr(std::string(name(order)) + (given_start ? "-start" : ""));
       PlannerSettings s;

@@ -64,3 +64,22 @@ TEST(PlanJson, TimingsOnlyWhenAsked) {
   EXPECT_EQ(j["timings_ms"]["total"].get<double>(), p.timings.total);
   EXPECT_GE(p.timings.total, p.timings.connecting);
 }
+
+TEST(PlanJson, OptimizedOrderAddsTheTourAfterTheOtherKeys) {
+  const GridAssets a = exportAssets();
+  PlannerSettings s;
+  s.delta_j = 1;
+  s.start = CellIndex{20, 5};
+  s.order = PlanOrder::optimized;
+  const Plan p = plan(a, s);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(io::planJsonText(a.geometry, p));
+  EXPECT_EQ(j["order"], "optimized");
+  EXPECT_EQ(std::prev(j.end()).key(), "tour");
+  const auto& t = j["tour"];
+  EXPECT_EQ(t["clusters"], p.tour.clusters);
+  double sum = 0;
+  for (const ConnectingSegment& c : p.connections) sum += c.cost;
+  EXPECT_NEAR(t["connecting_cost"].get<double>(), sum, 1e-9 * (1 + sum));
+  EXPECT_LE(t["lower_bound"].get<double>(), t["connecting_cost"].get<double>() + 1e-9);
+  EXPECT_NEAR(t["gap"].get<double>(), sum / t["lower_bound"].get<double>() - 1.0, 1e-9);
+}

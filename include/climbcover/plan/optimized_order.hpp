@@ -50,6 +50,7 @@ struct TourStatistics {
   std::size_t exact_pairs = 0;  // pairs planned by A* because a tour used them
   std::size_t rounds = 0, iterations = 0;
   bool converged = true;
+  bool free_start = true;  // no --start: the tour chose where the path begins
   double cost = 0;         // the tour's connecting cost (A* cost units, eq. 4)
   double lower_bound = 0;  // on any tour's connecting cost, same units
 };
