@@ -40,6 +40,16 @@ class Search {
   }
   bool spent() const { return report_.iterations >= settings_.max_iterations; }
 
+  // b reversed, each cluster run backwards; false when one cannot be.
+  bool runBackwards(std::vector<Visit>& b) const {
+    std::reverse(b.begin(), b.end());
+    for (Visit& v : b) {
+      v.o = rev(v);
+      if (v.o < 0) return false;
+    }
+    return true;
+  }
+
   // The options of a fixed order, optimally (Viterbi over 4 per cluster).
   void chooseOptions(std::vector<Visit>& t) const {
     const std::size_t n = t.size();
@@ -80,14 +90,7 @@ class Search {
         ++report_.iterations;
         std::vector<Visit>& b = scratch_;
         b.assign(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(j) + 1);
-        std::reverse(b.begin(), b.end());
-        bool ok = true;
-        for (Visit& v : b) {
-          const int r = rev(v);
-          if (r < 0) ok = false;
-          v.o = r;
-        }
-        if (!ok) continue;
+        if (!runBackwards(b)) continue;
         const Visit* before = i ? &t[i - 1] : nullptr;
         const Visit* after = j + 1 < n ? &t[j + 1] : nullptr;
         double old_cost = link(before, &t[i]) + link(&t[j], after), new_cost = link(before, &b.front()) + link(&b.back(), after);
@@ -127,14 +130,7 @@ class Search {
       if (len == 1) {
         b[0].o = dir;
       } else if (dir == 1) {
-        std::reverse(b.begin(), b.end());
-        bool ok = true;
-        for (Visit& v : b) {
-          const int r = rev(v);
-          if (r < 0) ok = false;
-          v.o = r;
-        }
-        if (!ok) continue;
+        if (!runBackwards(b)) continue;
       }
       for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_new += link(&b[k], &b[k + 1]);
       for (const Visit& v : b) inside_new += internal(v);
