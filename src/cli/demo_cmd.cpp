@@ -65,8 +65,10 @@ void runDemo(const DemoOptions& o, const Output& out) {
   };
   std::vector<Row> rows;
   std::vector<Plan> plans;  // kept for the figures
-  // The paper's method with and without sorting by areas (Table 5), then
-  // the default: sensor-width spacing, metric clearance, border passes.
+  // The paper's method (Table 5: sorting by areas and without), issue 14's
+  // optimized order at the paper's spacing, then the default (sensor-width
+  // spacing, metric clearance, border passes) in Algorithm 1's order and in
+  // the optimized one. demo/plan is the default.
   struct Variant {
     PlanSpacing spacing;
     PlanOrder order;
@@ -75,7 +77,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
   };
   for (const Variant& v : {Variant{PlanSpacing::paper, PlanOrder::areas, "plan-paper", "paper: sorting by areas"},
                            Variant{PlanSpacing::paper, PlanOrder::none, "plan-none", "paper: without sorting"},
-                           Variant{PlanSpacing::sensor, PlanOrder::areas, "plan", "default: sensor spacing"}}) {
+                           Variant{PlanSpacing::paper, PlanOrder::optimized, "plan-paper-optimized", "paper: optimized order"},
+                           Variant{PlanSpacing::sensor, PlanOrder::areas, "plan", "default: sensor spacing"},
+                           Variant{PlanSpacing::sensor, PlanOrder::optimized, "plan-optimized", "sensor, optimized order"}}) {
     PlannerSettings s;
     s.spacing = v.spacing;
     s.order = v.order;
@@ -96,7 +100,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   render::RenderInput figures;
   figures.assets = &prepared.assets.grid;
   figures.cloud = &prepared.cloud;
-  figures.plan = &plans[2];
+  figures.plan = &plans[3];
   figures.plan_none = &plans[1];
   // Skin coverage (issue 12) of the plan just written, on the example's mesh:
   // coverage.json into the plan folder, its figures with the others.
@@ -113,34 +117,37 @@ void runDemo(const DemoOptions& o, const Output& out) {
   const GridGeometry& g = prepared.assets.grid.geometry;
   std::printf("example aircraft: %d x %d grid (%.1f deg x %.2f m), %zu areas, %zu inspection segments (paper spacing)\n",
               g.i_max, g.j_max, g.dtheta * 180 / M_PI, g.dz, rows[0].stats.areas, rows[0].stats.segments);
-  std::printf("%-26s %10s %10s %11s %10s %12s\n", "", "path (m)", "time (h)", "connect wp", "skin scan",
-              "multiplicity");
+  std::printf("%-26s %9s %11s %10s %9s %10s %12s\n", "", "path (m)", "connect (m)", "connect wp", "time (h)",
+              "skin scan", "multiplicity");
   for (const Row& r : rows)
-    std::printf("%-26s %10.1f %10.2f %11zu %9.2f%% %12.2f\n", r.name, r.stats.path_length_m,
-                r.stats.path_length_m / kRobotSpeed / 3600.0, r.stats.connecting_cells, 100.0 * r.skin.scanned_share,
-                r.skin.mean_multiplicity);
+    std::printf("%-26s %9.1f %11.1f %10zu %9.2f %9.2f%% %12.2f\n", r.name, r.stats.path_length_m,
+                r.stats.connecting_length_m, r.stats.connecting_cells, r.stats.path_length_m / kRobotSpeed / 3600.0,
+                100.0 * r.skin.scanned_share, r.skin.mean_multiplicity);
   std::printf("ratio areas/none (paper spacing): path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
               rows[0].stats.path_length_m / rows[1].stats.path_length_m,
               double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
+  std::printf("ratio optimized/areas, connecting length: %.2f at the paper's spacing, %.2f at the sensor's\n",
+              rows[2].stats.connecting_length_m / std::max(1e-9, rows[0].stats.connecting_length_m),
+              rows[4].stats.connecting_length_m / std::max(1e-9, rows[3].stats.connecting_length_m));
   std::printf("ratio default/paper (both sorted by areas): path %.2f; time at %.1f m/s, skin scanned by the sensor model "
               "of `coverage`\n",
-              rows[2].stats.path_length_m / rows[0].stats.path_length_m, kRobotSpeed);
+              rows[3].stats.path_length_m / rows[0].stats.path_length_m, kRobotSpeed);
   const skin::CoverageSummary& on = skin.report.sensor_on.summary;
   std::printf("skin coverage of demo/plan, measured on the mesh: %.2f%% of %.1f m2 scanned, mean passes %.2f (sensor always on: %.2f%%, %.2f)\n",
               100 * on.scanned_share, on.skin_area_m2, on.mean_passes_scanned,
               100 * skin.report.always_on.summary.scanned_share, skin.report.always_on.summary.mean_passes_scanned);
   std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json, plan.glb), %s/plan-paper, "
-              "%s/plan-none, %s/render (figures)\n",
+              "%s/plan-none, %s/plan-paper-optimized, %s/plan-optimized, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str(),
-              dir.string().c_str());
+              dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }
 
 }  // namespace
 
 void addDemo(CLI::App& app, Output& out) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* sub = app.add_subcommand("demo", "Prepare and plan the bundled example aircraft (both orders, Table 5)");
-  sub->add_option("-o,--output", o->output, "Folder for assets/, plan/ and plan-none/")->capture_default_str();
+  CLI::App* sub = app.add_subcommand("demo", "Prepare and plan the bundled example aircraft (optimized, areas and none: Table 5)");
+  sub->add_option("-o,--output", o->output, "Folder for assets/, plan/, plan-areas/ and plan-none/")->capture_default_str();
   sub->add_option("--data", o->data, "Folder holding example/aircraft.obj (default: the bundled data)");
   sub->add_flag("-q,--quiet", out.quiet, "No progress on stderr");
   sub->callback([o, &out] { runDemo(*o, out); });

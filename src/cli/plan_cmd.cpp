@@ -77,6 +77,10 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
                s.coverage.covered_free_cells, s.coverage.free_cells,
                percent(s.coverage.covered_free_cells, s.coverage.free_cells), s.coverage.covered_traversable_cells,
                s.coverage.traversable_cells, percent(s.coverage.covered_traversable_cells, s.coverage.traversable_cells));
+  if (p.order == PlanOrder::optimized)
+    std::fprintf(stderr, "tour: %zu areas, %zu searches settling %zu cells, %zu pairs by A*, %zu moves; connecting cost %.1f, lower bound %.1f (gap %.1f%%)\n", p.tour.clusters, p.tour.searches, p.tour.expanded, p.tour.exact_pairs, p.tour.iterations,
+                 p.tour.cost, p.tour.lower_bound,
+                 p.tour.lower_bound > 0 ? 100.0 * (p.tour.cost / p.tour.lower_bound - 1.0) : 0.0);
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
   std::fprintf(stderr,
@@ -100,7 +104,7 @@ void runPlan(const PlanOptions& o, const Output& out) {
   s.clearance = o.clearance;
   if (o.delta_j_given) s.delta_j = o.delta_j;
   const auto order = parsePlanOrder(o.order);
-  if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1) or 'none' (sampling order)");
+  if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1, the default), 'optimized' (issue 14's tour) or 'none' (sampling order)");
   s.order = *order;
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
@@ -166,7 +170,7 @@ void addPlan(CLI::App& app, Output& out) {
   CLI::Option* dj = sub->add_option("--delta-j", o->delta_j,
                                     "Spacing paper: segment spacing and obstacle margin in cells (overrides "
                                     "--sensor-width; smaller than the sensor's leaves room for tracking errors)");
-  sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); none: in sampling order")
+  sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); optimized: areas in the order, entry corner and direction of the cheapest tour found (docs/ordering.md); none: in sampling order")
       ->capture_default_str();
   sub->add_option("--start", o->start,
                   "Start cell i,j (default: the first segment of the largest free region); segments the robot "

@@ -12,6 +12,9 @@ add_library(climbcover_plan STATIC
   sensor_footprint.cpp
   border_pass.cpp
   sensor_stages.cpp
+  exit_costs.cpp
+  tour.cpp
+  optimized_order.cpp
   large_buffer.cpp
 )
 find_package(Threads REQUIRED)

@@ -101,12 +101,14 @@ std::string_view name(PlanOrder order) {
       return "areas";
     case PlanOrder::none:
       return "none";
+    case PlanOrder::optimized:
+      return "optimized";
   }
   return "unknown";
 }
 
 std::optional<PlanOrder> parsePlanOrder(std::string_view text) {
-  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none})
+  for (PlanOrder o : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized})
     if (text == name(o)) return o;
   return std::nullopt;
 }
@@ -265,6 +267,11 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   if (p.order == PlanOrder::areas) {
     order = p.areas.order();
     for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = p.areas.reversed[k] != 0;
+  } else if (p.order == PlanOrder::optimized) {
+    const OptimizedOrder o = optimizeOrder(p.segments, p.areas, p.grids, p.start_region, settings.start, settings.optimizer);
+    order = o.sequence;  // the start's region only: the filter below keeps it whole
+    for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = o.reversed[k] != 0;
+    p.tour = o.stats;
   } else {
     order.resize(p.segments.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);

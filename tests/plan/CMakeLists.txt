@@ -9,5 +9,7 @@ climbcover_test(test_plan
     clearance_test.cpp
     spacing_test.cpp
     border_pass_test.cpp
+    exit_costs_test.cpp
+    tour_test.cpp
   LIBS climbcover_plan)
 target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

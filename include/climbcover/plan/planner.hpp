@@ -25,6 +25,7 @@
 #include "climbcover/plan/connecting_segment.hpp"
 #include "climbcover/plan/inspection_segment.hpp"
 #include "climbcover/plan/spacing.hpp"
+#include "climbcover/plan/optimized_order.hpp"
 #include "climbcover/plan/traversability.hpp"
 #include "climbcover/plan/waypoint.hpp"
 
@@ -33,6 +34,7 @@ namespace climbcover {
 enum class PlanOrder : std::uint8_t {
   areas,  // Algorithm 1: by areas, boustrophedon inside each (the paper's method)
   none,   // the paper's "without sorting by areas": sampling order, all in ascending i
+  optimized,  // areas as clusters of a GTSP: order, entry corner and direction chosen (optimized_order.hpp)
 };
 std::string_view name(PlanOrder order);
 std::optional<PlanOrder> parsePlanOrder(std::string_view text);
@@ -53,6 +55,7 @@ struct PlannerSettings {
   double overlap = 0.05;               // --overlap, metres: neighbouring footprints overlap by this much
   double clearance = 0.3;              // --clearance, metres on the skin from the robot's centre to obstacles
   PlanOrder order = PlanOrder::areas;  // --order
+  OrderSettings optimizer;             // for --order optimized
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
   // Threads for the connections (independent A* searches, each thread with
@@ -122,6 +125,7 @@ struct Plan {
   int start_region = 0;
   std::vector<Waypoint> waypoints;  // the path P, in travel order
   PlanStatistics stats;
+  TourStatistics tour;  // --order optimized only: the tour's cost and its lower bound
   PlanTimings timings;
 };
 
