@@ -63,8 +63,8 @@ TEST(PlanOptionsBadInput, SensorWidthZeroNegativeOrWiderThanTheGrid) {
   expectRefused(h.s, h.planArgs({"--sensor-width", "0"}), {"--sensor-width 0", "positive length"});
   expectRefused(h.s, h.planArgs({"--sensor-width", "-1"}), {"--sensor-width -1", "positive length"});
   expectRefused(h.s, h.planArgs({"--sensor-width", "nan"}), {"--sensor-width"});
-  expectRefused(h.s, h.planArgs({"--sensor-width", "0.1"}), {"--sensor-width 0.1", "delta_j", "= 0 cells"});
-  expectRefused(h.s, h.planArgs({"--sensor-width", "1000"}), {"--sensor-width 1000", "wider than the grid"});
+  expectRefused(h.s, h.planArgs({"--spacing", "paper", "--sensor-width", "0.1"}), {"--sensor-width 0.1", "delta_j", "= 0 cells"});
+  expectRefused(h.s, h.planArgs({"--spacing", "paper", "--sensor-width", "1000"}), {"--sensor-width 1000", "wider than the grid"});
   expectRefused(h.s, h.planArgs({"--delta-j", "0"}), {"--delta-j 0", "at least 1"});
   expectRefused(h.s, h.planArgs({"--delta-j", "-3"}), {"--delta-j"});
   expectRefused(h.s, h.planArgs({"--delta-j", std::to_string(h.cols)}), {"wider than the grid"});
