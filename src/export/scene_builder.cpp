@@ -21,7 +21,7 @@ std::pair<WaypointKind, int> stepKind(const Waypoint& a, const Waypoint& b) {
 
 std::vector<ScenePolyline> passes(const GridAssets& assets, const std::vector<Waypoint>& w) {
   std::vector<ScenePolyline> out;
-  const auto lifted = [&](const Waypoint& p) { return p.position + kSceneLift * track::waypointNormal(assets, p); };
+  const auto lifted = [&](const Waypoint& p) -> Eigen::Vector3d { return p.position + kSceneLift * track::waypointNormal(assets, p); };
   std::pair<WaypointKind, int> current{WaypointKind::connect, -2};
   for (std::size_t n = 0; n + 1 < w.size(); ++n) {
     const auto k = stepKind(w[n], w[n + 1]);
@@ -98,8 +98,8 @@ SceneMesh cellMesh(const GridAssets& assets, const std::vector<CellIndex>& cells
     double rho = 0;
     int n = 0;
     Eigen::Vector3d normal(0, 0, 0);
-    for (int di : {-1, 0})
-      for (int dj : {-1, 0}) {
+    for (int di = -1; di <= 0; ++di)
+      for (int dj = -1; dj <= 0; ++dj) {
         const int ci = g.wrapRow(i + di), cj = j + dj;
         if (cj < 0 || cj >= g.j_max) continue;
         const float r = assets.radius[g.index(ci, cj)];
