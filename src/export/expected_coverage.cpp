@@ -8,13 +8,13 @@ namespace climbcover::io {
 
 ExpectedCoverage expectedSkinCoverage(const GridAssets& assets, const std::vector<Waypoint>& waypoints,
                                       double sensor_width, double spacing) {
-  coverage::SkinSamplingSettings ss;
+  skin::SkinSamplingSettings ss;
   ss.spacing = spacing;
-  const coverage::SkinSamples skin = coverage::skinFromGrid(assets, ss);
-  coverage::SweepSettings sw;
+  const skin::SkinSamples skin = skin::skinFromGrid(assets, ss);
+  skin::SweepSettings sw;
   sw.sensor_width = sensor_width;
-  const coverage::SweepResult r = coverage::countPasses(skin, coverage::posesFromWaypoints(assets, waypoints), sw);
-  const coverage::CoverageSummary s = coverage::summarize(skin, r.passes);
+  const skin::SweepResult r = skin::countPasses(skin, skin::posesFromWaypoints(assets, waypoints), sw);
+  const skin::CoverageSummary s = skin::summarize(skin, r.passes);
   ExpectedCoverage e;
   e.sample_spacing_m = spacing;
   e.skin_area_m2 = s.skin_area_m2;
