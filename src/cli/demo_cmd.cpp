@@ -90,9 +90,6 @@ void runDemo(const DemoOptions& o, const Output& out) {
     io::PlanOutputOptions po;
     po.assets_dir = dir / "assets";
     io::writePlan(target, prepared.assets.grid, p, po);
-    if (std::string(v.folder) == "plan")  // the 3D scene for any viewer (export --gltf)
-      io::writeFileAtomic(target / io::kPlanGlbFile,
-                          io::gltfBinary(io::buildScene(prepared.assets.grid, p), std::string("climbcover ") + CLIMBCOVER_VERSION));
     rows.push_back({v.name, p.stats, io::expectedSkinCoverage(prepared.assets.grid, p.waypoints, p.sensor_width)});
     plans.push_back(p);
   }
@@ -112,6 +109,14 @@ void runDemo(const DemoOptions& o, const Output& out) {
     io::AtomicDir plan_out(dir / "plan", coverageFolderKind(), io::Existing::update);
     plan_out.fill([&](const fs::path& tmp) { io::writeFile(tmp / skin::kCoverageJsonFile, skin.json); });
     plan_out.commit();
+  }
+  {  // the 3D scene for any viewer, with the unscanned patches: what `export --gltf` writes from demo/plan
+    io::SceneInputs in;
+    in.unscanned = io::readUnscannedPatches(skin.json, (dir / "plan" / io::kCoverageJsonFile).string(),
+                                            prepared.assets.grid.geometry);
+    io::writeFileAtomic(dir / "plan" / io::kPlanGlbFile,
+                        io::gltfBinary(io::buildScene(prepared.assets.grid, plans[3], in),
+                                       std::string("climbcover ") + CLIMBCOVER_VERSION));
   }
   writeFigures(dir / "render", rendered);
   const GridGeometry& g = prepared.assets.grid.geometry;

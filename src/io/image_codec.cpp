@@ -194,6 +194,16 @@ std::string encodePng(const cv::Mat& image, int level, PngFilters filters) {
   return out;
 }
 
+// OpenCV's imdecode refused images over these limits (CV_IO_MAX_IMAGE_WIDTH,
+// _HEIGHT and _PIXELS, imgcodecs/src/loadsave.cpp) before allocating; the
+// readers that replaced it keep them, so a header that claims a huge image
+// is refused as undecodable instead of asking for hundreds of gigabytes
+// (a fuzz input claims 309 GB).
+static bool sizeWithinOpenCvLimits(std::uint64_t width, std::uint64_t height) {
+  constexpr std::uint64_t kMaxSide = 1u << 20, kMaxPixels = 1u << 30;
+  return width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide && width * height <= kMaxPixels;
+}
+
 cv::Mat decodePng(const std::string& bytes) {
   PngState state;
   state.in = &bytes;
@@ -218,7 +228,7 @@ cv::Mat decodePng(const std::string& bytes) {
       default: type = CV_8UC1;
     }
     if (h.bit_depth == 16) type = CV_MAKETYPE(CV_16U, CV_MAT_CN(type));
-    if (h.width == 0 || h.height == 0 || h.width > 0x7fffffff || h.height > 0x7fffffff) {
+    if (!sizeWithinOpenCvLimits(h.width, h.height)) {
       ok = false;
       std::snprintf(state.message, sizeof state.message, "invalid image size");
     } else {
@@ -289,7 +299,7 @@ cv::Mat decodeFloatTiff(const std::string& bytes) {
   TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &fmt);
   TIFFGetFieldDefaulted(tif, TIFFTAG_PLANARCONFIG, &planar);
   const char* problem = nullptr;
-  if (w == 0 || h == 0 || w > 0x7fffffff || h > 0x7fffffff) problem = "invalid image size";
+  if (!sizeWithinOpenCvLimits(w, h)) problem = "invalid image size";
   else if (bps != 32 || fmt != SAMPLEFORMAT_IEEEFP) problem = "not 32-bit float samples";
   else if (spp != 1 && spp != 3) problem = "not 1 or 3 samples per pixel";
   else if (planar != PLANARCONFIG_CONTIG && spp > 1) problem = "separate sample planes are not supported";

@@ -44,7 +44,11 @@ TEST(InfoCommand, PrintsTheSummaryOfAFolder) {
   const io::AssetsFile a = iotest::sampleAssets();
   io::writeAssets(t / "assets", a);
   const std::string s = runInfo({(t / "assets").string()});
-  EXPECT_EQ(s, "assets:      " + (t / "assets").string() + "\n" + io::summary(io::readAssets(t / "assets")));
+  // The summary as `info` reads it back, then the radius guard of issue 17.
+  const std::string summary = "assets:      " + (t / "assets").string() + "\n" + io::summary(io::readAssets(t / "assets"));
+  ASSERT_EQ(s.substr(0, summary.size()), summary) << s;
+  EXPECT_EQ(s.substr(summary.size(), 13), "guard:       ") << s;
+  EXPECT_EQ(s.back(), '\n');
   EXPECT_NE(s.find("40 x 25 cells"), std::string::npos) << s;
 }
 

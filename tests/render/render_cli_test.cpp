@@ -50,7 +50,8 @@ void expectPngs(const fs::path& dir, const std::vector<std::string>& names) {
 }  // namespace
 
 TEST_F(RenderCli, DemoRendersEverythingItMade) {
-  expectPngs(demo_ / "render", {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none"});
+  expectPngs(demo_ / "render", {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none",
+                                "coverage", "coverage3d"});
 }
 
 TEST_F(RenderCli, AssetsFolderGivesTheGridFigures) {
@@ -79,7 +80,8 @@ TEST_F(RenderCli, PlanFolderMatchesWhatDemoRenderedByteForByte) {
   const fs::path out = scratch() / "r-plan";
   const Result r = run("render " + (demo_ / "plan").string() + "/ -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::string> all = {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none"};
+  const std::vector<std::string> all = {"radius", "labels", "areas", "normals", "normals3d", "view3d", "plan", "plan-none",
+                                         "coverage", "coverage3d"};
   expectPngs(out, all);
   for (const std::string& n : all)
     EXPECT_TRUE(slurp(out / (n + ".png")) == slurp(demo_ / "render" / (n + ".png"))) << n;
