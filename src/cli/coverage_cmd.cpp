@@ -74,12 +74,14 @@ std::vector<skin::SensorPose> trackPoses(const io::PlanFolder& f) {
                                         f.plan_dir.string() + "` first");
   const render::Track t = render::parseTrackCsv(io::readFile(file), file.string());
   const std::vector<Waypoint>& w = f.plan.waypoints;
-  // The robot is on an inspection segment while it drives from one inspect
-  // waypoint to the next of the same segment (its target is the second).
+  // The robot is on an inspection run while it drives from one scanning
+  // waypoint to the next of the same run (its target is the second): an
+  // inspection segment or a border pass, the rule posesFromWaypoints uses
+  // for the plan (`scans`, waypoint.hpp).
   const auto on_segment = [&](long target) {
-    return target >= 1 && std::size_t(target) < w.size() && w[std::size_t(target)].kind == WaypointKind::inspect &&
-           w[std::size_t(target) - 1].kind == WaypointKind::inspect &&
-           w[std::size_t(target)].segment == w[std::size_t(target) - 1].segment;
+    if (target < 1 || std::size_t(target) >= w.size()) return false;
+    const Waypoint &to = w[std::size_t(target)], &from = w[std::size_t(target) - 1];
+    return scans(to.kind) && from.kind == to.kind && from.segment == to.segment;
   };
   std::vector<skin::SensorPose> poses;
   poses.reserve(t.samples.size());
