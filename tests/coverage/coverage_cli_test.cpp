@@ -109,3 +109,24 @@ TEST(CoverageCli, RefusesBadInputAndKeepsEarlierResults) {
   expectRefused(run("coverage -q --spacing 0.1 " + plan.string() + " --assets " + (fixture() / "nowhere").string()), "grid.json");
   EXPECT_EQ(slurp(plan / "coverage.json"), before);
 }
+
+// The simulated robot drives the same runs as the plan, border passes
+// included, so the sensor switches on for as many sweeps from track.csv as
+// from the plan's waypoints (the track once scanned on inspect legs only).
+TEST(CoverageCli, TrackScansTheSameRunsAsThePlanBorderPassesIncluded) {
+  const fs::path plan = fixture() / "plan-tracked";  // a copy: the fixture's plan must keep no track.csv
+  fs::remove_all(plan);
+  fs::copy(fixture() / "plan", plan);
+  ASSERT_NE(slurp(plan / "path.csv").find("\nborder,"), std::string::npos) << "the fixture plan has no border pass";
+  Result r = run("track -q " + plan.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path from_plan = fixture() / "c-plan", from_track = fixture() / "c-track";
+  r = run("coverage -q --spacing 0.1 " + plan.string() + " -o " + from_plan.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run("coverage -q --spacing 0.1 --track " + plan.string() + " -o " + from_track.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto p = nlohmann::json::parse(slurp(from_plan / "coverage.json"));
+  const auto t = nlohmann::json::parse(slurp(from_track / "coverage.json"));
+  EXPECT_EQ(t["sensor_on"]["sweeps"], p["sensor_on"]["sweeps"]);
+  EXPECT_GT(t["sensor_on"]["scanned_percent"].get<double>(), p["sensor_on"]["scanned_percent"].get<double>() - 2);
+}
