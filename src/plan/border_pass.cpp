@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "climbcover/plan/sensor_footprint.hpp"
@@ -213,19 +214,25 @@ void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment
     if (best_reverse) std::reverse(p.cells.begin(), p.cells.end());
     route.insert(route.begin() + std::ptrdiff_t(best_at), RunRef{true, int(b)});
   }
-  // Areas and junctions, in travel order.
+  // Areas and junctions, in travel order. A pass trimmed to nothing here is
+  // dropped below, so the cell before the next one is the end of the last
+  // run that still has cells (never the back of an empty pass: ASan found
+  // that read past the end of a pass emptied by its own junctions).
   int area = -1;
+  std::optional<CellIndex> previous_end;
   for (std::size_t n = 0; n < route.size(); ++n) {
     if (!route[n].border) {
       area = area_of[std::size_t(route[n].index)];
+      previous_end = last(route[n]);
       continue;
     }
     BorderPass& p = passes[std::size_t(route[n].index)];
     p.area = area;
-    if (n > 0 && !p.cells.empty() && p.cells.front() == last(route[n - 1])) p.cells.erase(p.cells.begin());
+    if (previous_end && !p.cells.empty() && p.cells.front() == *previous_end) p.cells.erase(p.cells.begin());
     if (n + 1 < route.size() && !p.cells.empty() && !route[n + 1].border && p.cells.back() == first(route[n + 1]))
       p.cells.pop_back();
     if (p.cells.size() < 3) p.closed = false;
+    if (!p.cells.empty()) previous_end = p.cells.back();
   }
   // Drop the passes left empty, renumbering the rest in travel order.
   std::vector<BorderPass> kept;
