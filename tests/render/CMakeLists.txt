@@ -15,6 +15,6 @@ climbcover_test(test_render
   LIBS climbcover_render opencv_imgcodecs opencv_imgproc)
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan ${PROJECT_SOURCE_DIR}/tests)
 
-climbcover_test(test_render_cli SOURCES render_cli_test.cpp LIBS opencv_core opencv_imgcodecs)
+climbcover_test(test_render_cli SOURCES render_cli_test.cpp LIBS opencv_core opencv_imgcodecs MAKES_FIXTURE demo)
 target_compile_definitions(test_render_cli PRIVATE CLIMBCOVER_EXE="$<TARGET_FILE:climbcover>")
 add_dependencies(test_render_cli climbcover)

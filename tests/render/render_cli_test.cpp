@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/cli_shell.hpp"
+#include "../support/demo_fixture.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,13 +22,13 @@ const fs::path& scratch() {
   return dir;
 }
 
-// One demo for the whole file (about 3 s).
+// The demo's folder, made once per ctest run (tests/support/demo_fixture.hpp)
+// and only read here: a test that changes a file works on a copy.
 class RenderCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    demo_ = scratch() / "demo";
-    const Result r = run("demo -q -o " + demo_.string());
-    ASSERT_EQ(r.status, 0) << r.err;
+    demo_ = demoFixture();
+    fs::create_directories(scratch());
   }
   static void TearDownTestSuite() { fs::remove_all(scratch()); }
   static fs::path demo_;
@@ -154,3 +155,7 @@ TEST_F(RenderCli, DemoPlanGlbIsWhatExportWritesByteForByte) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(slurp(glb) == slurp(demo_ / "plan" / "plan.glb"));
 }
+
+// ctest's `test_render_cli.fixture`: the demo's folder, made anew before every
+// test that reads it (MAKES_FIXTURE demo in CMakeLists.txt).
+TEST(SharedFixture, Make) { remakeSharedFixture("demo", makeDemo); }

@@ -12,6 +12,6 @@ climbcover_test(test_track
 target_include_directories(test_track PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan ${PROJECT_SOURCE_DIR}/tests/export)
 
 # The command line, run as a user would (builds the executable first).
-climbcover_test(test_track_cli SOURCES track_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+climbcover_test(test_track_cli SOURCES track_cli_test.cpp LIBS nlohmann_json::nlohmann_json FIXTURES demo)
 target_compile_definitions(test_track_cli PRIVATE CLIMBCOVER_EXE="$<TARGET_FILE:climbcover>")
 add_dependencies(test_track_cli climbcover)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "../support/cli_shell.hpp"
+#include "../support/demo_fixture.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,18 +24,14 @@ fs::path demoDir() {
   return fs::path(CLIMBCOVER_BINARY_DIR) / "test_track_tmp" / ("demo-" + std::to_string(::getpid()));
 }
 
-// The demo's assets and plan (prepare + plan on the bundled example, as
-// `demo` makes them), once per test process (ctest runs each test as its own
-// process, in parallel), removed at exit.
+// A writable copy of the demo's assets and default plan (track writes into
+// the plan folder), from the demo made once per ctest run
+// (tests/support/demo_fixture.hpp), once per test process, removed at exit.
 const fs::path& demo() {
   static const fs::path dir = [] {
     const fs::path d = demoDir();
-    const std::string data = std::string(CLIMBCOVER_SOURCE_DIR) + "/data/example/";
-    fs::remove_all(d);
-    Result r = run("prepare -q " + data + "aircraft.obj --rules " + data + "rules.yaml -o " + (d / "assets").string());
-    EXPECT_EQ(r.status, 0) << r.err;
-    r = run("plan -q " + (d / "assets").string() + " -o " + (d / "plan").string());
-    EXPECT_EQ(r.status, 0) << r.err;
+    copyFixture(demoFixture() / "assets", d / "assets");
+    copyFixture(demoFixture() / "plan", d / "plan");
     std::atexit([] {
       std::error_code ec;
       fs::remove_all(demoDir(), ec);
