@@ -29,7 +29,7 @@ fs::path siblingTemp(const fs::path& target, const char* what) {
 
 // Leftovers of a run killed (SIGKILL, power loss) while writing `target`:
 // `.<name>.tmp-<pid>-<n>` (a half-written folder or file, or after an
-// exchange the previous one) and `.<name>.old-<pid>-<n>` (the previous
+// exchange the previous one), `.<name>.probe-<pid>-<n>` and `.<name>.old-<pid>-<n>` (the previous
 // folder moved aside, see commit's fallback). Those of a process that no
 // longer exists are removed; an `old` one is put back first when the
 // target is missing, because then it is the only complete copy. Entries of
@@ -43,10 +43,13 @@ void cleanStale(const fs::path& target) {
     const std::string n = it->path().filename().string();
     if (n.rfind(prefix, 0) != 0) continue;
     const std::string rest = n.substr(prefix.size());  // "tmp-<pid>-<n>" or "old-<pid>-<n>"
-    const bool is_tmp = rest.rfind("tmp-", 0) == 0, is_old = rest.rfind("old-", 0) == 0;
+    // A `probe-` folder is checkWritable's, left only by a kill between its
+    // mkdir and rmdir: empty, removed like a half-written one.
+    const bool is_probe = rest.rfind("probe-", 0) == 0;
+    const bool is_tmp = is_probe || rest.rfind("tmp-", 0) == 0, is_old = rest.rfind("old-", 0) == 0;
     if (!is_tmp && !is_old) continue;
     char* end_pid = nullptr;
-    const long pid = std::strtol(rest.c_str() + 4, &end_pid, 10);
+    const long pid = std::strtol(rest.c_str() + (is_probe ? 6 : 4), &end_pid, 10);
     if (pid <= 0 || *end_pid != '-' || pid == ::getpid()) continue;
     if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
     (is_tmp ? tmp : old).push_back(it->path());
@@ -123,9 +126,31 @@ fs::path normalTarget(const fs::path& target) {
   if (t.filename().empty()) t = t.parent_path();
   return t;
 }
+
+// The constructor's refusals that need no work done: a target that is a
+// file, a parent that is a file or cannot be written (/proc, a read-only
+// mount). Probed with a folder made and removed in the nearest existing
+// ancestor, because permission bits do not tell (root, /proc, ro mounts).
+// Without it `prepare -o /proc/x` refused only after its whole run.
+void checkWritable(const fs::path& target) {
+  std::error_code ec;
+  if (fs::exists(target, ec) && !fs::is_directory(target, ec))
+    throw InputError(target.string(), "exists and is not a folder");
+  fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  while (!fs::exists(parent, ec) && parent.has_parent_path() && parent != parent.parent_path())
+    parent = parent.parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw InputError(target.string(), "cannot create the parent folder: " + parent.string() + " is not a folder");
+  const fs::path probe = siblingTemp(parent / target.filename(), "probe");
+  if (!fs::create_directory(probe, ec) || ec)
+    throw InputError(target.string(), "cannot write in " + parent.string() + ": " +
+                                          (ec ? ec.message() : std::string("folder exists")));
+  fs::remove(probe, ec);
+}
 }  // namespace
 
 void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind) {
+  checkWritable(normalTarget(target));
   std::error_code ec;
   if (!fs::is_directory(target, ec)) return;
   std::vector<std::string> foreign;

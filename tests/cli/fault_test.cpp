@@ -141,6 +141,9 @@ TEST(Fault, OutputFolderThatCannotBeWritten) {
   expectRefused(s, prepareArgs(file), {file.string(), "not a folder"});
   EXPECT_EQ(slurp(file), "x");
   expectRefused(s, prepareArgs(file / "assets"), {(file / "assets").string()});
+  // Checked before any work: an unreadable mesh is not even opened.
+  expectRefused(s, {"prepare", (s / "no-such.obj").string(), "-q", "-o", "/proc/climbcover-test/assets"},
+                {"/proc/climbcover-test/assets", "cannot write in /proc"});
 }
 
 TEST(Fault, ReadOnlyFilesystemKeepsThePreviousOutput) {

@@ -151,6 +151,29 @@ TEST(AtomicDir, RefusesAnUnwritableParent) {
   expectInputError([] { io::AtomicDir d("/proc/climbcover-test/out", kTestKind); }, {"/proc/climbcover-test/out"});
 }
 
+// What a command checks before its work: the constructor's refusals that
+// need no output, and nothing written on the way (the probe folder goes).
+TEST(AtomicDir, CheckReplaceableRefusesWhatTheConstructorWouldAndLeavesNothing) {
+  TempDir t;
+  io::writeFile(t / "file", "a file");
+  expectInputError([&] { io::AtomicDir::checkReplaceable(t / "file", kTestKind); }, {(t / "file").string(), "not a folder"});
+  expectInputError([&] { io::AtomicDir::checkReplaceable(t / "file" / "out", kTestKind); },
+                   {(t / "file" / "out").string(), "not a folder"});
+  expectInputError([] { io::AtomicDir::checkReplaceable("/proc/climbcover-test/out", kTestKind); },
+                   {"/proc/climbcover-test/out", "cannot write in /proc"});
+  io::AtomicDir::checkReplaceable(t / "a" / "b" / "out", kTestKind);  // missing parents are fine: made later
+  io::AtomicDir::checkReplaceable(t / "out", kTestKind);
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"file"});
+}
+
+TEST(AtomicDir, ProbeLeftByAKilledCheckIsRemovedByTheNextWrite) {
+  TempDir t;
+  const fs::path probe = t / (".out.probe-" + std::to_string(deadPid()) + "-0");
+  fs::create_directory(probe);
+  { io::AtomicDir d(t / "out", kTestKind); }
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{});
+}
+
 TEST(AtomicDir, ErrorsWhileFillingNameTheTargetNotTheTemporary) {
   TempDir t;
   io::AtomicDir d(t / "out", kTestKind);

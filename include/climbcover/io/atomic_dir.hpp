@@ -32,8 +32,10 @@ class AtomicDir {
   // Existing::update copies the rest of `target` into path() at once.
   AtomicDir(const std::filesystem::path& target, const FolderKind& kind, Existing existing = Existing::replace);
 
-  // The replace check alone, for commands to run before their long work:
-  // throws the InputError the constructor would.
+  // The constructor's checks that need no output, for commands to run
+  // before their long work: throws the InputError the constructor would
+  // for a target that is a file, a parent that cannot be made or written
+  // (probed), or (replace) a folder holding something else.
   static void checkReplaceable(const std::filesystem::path& target, const FolderKind& kind);
   ~AtomicDir();  // removes the temporary folder unless committed
   AtomicDir(const AtomicDir&) = delete;
