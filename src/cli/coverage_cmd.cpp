@@ -74,6 +74,9 @@ std::vector<skin::SensorPose> trackPoses(const io::PlanFolder& f) {
                                         f.plan_dir.string() + "` first");
   const render::Track t = render::parseTrackCsv(io::readFile(file), file.string());
   const std::vector<Waypoint>& w = f.plan.waypoints;
+  // Rows of track.csv closer than this are a turn in place (the controller
+  // stops while it turns: the position is written unchanged, to 1e-6 m).
+  constexpr double kInPlace = 1e-5;
   // The robot is on an inspection run while it drives from one scanning
   // waypoint to the next of the same run (its target is the second): an
   // inspection segment or a border pass, the rule posesFromWaypoints uses
@@ -95,9 +98,15 @@ std::vector<skin::SensorPose> trackPoses(const io::PlanFolder& f) {
     const Eigen::Quaterniond q = s.orientation.normalized();
     p.normal = q * Eigen::Vector3d::UnitZ();
     p.heading = q * Eigen::Vector3d::UnitX();
-    // The motion to the next row is made while heading for that row's target.
-    const long target = n + 1 < t.samples.size() ? t.samples[n + 1].waypoint : s.waypoint;
-    p.scan = on_segment(target) && on_segment(s.waypoint);
+    // The motion to the next row is made while heading for this row's
+    // target (track writes a row wherever the target changes). The sensor
+    // is on along a run's leg, and turning in place on a run's waypoint (the
+    // one before the target), its first and last included: it goes off only
+    // when the robot drives off the run, as posesFromWaypoints has it.
+    const bool turning_on_run = n + 1 < t.samples.size() && s.waypoint >= 1 &&
+                                scans(w[std::size_t(s.waypoint) - 1].kind) &&
+                                (t.samples[n + 1].position - s.position).norm() < kInPlace;
+    p.scan = on_segment(s.waypoint) || turning_on_run;
     poses.push_back(p);
   }
   return poses;
@@ -128,7 +137,7 @@ void printSummary(const skin::CoverageReport& r) {
   std::fprintf(stderr, "coverage: skin from the %s (%zu samples at %.3f m), poses from %s (%zu), sensor %.2f m\n",
                r.skin_source.c_str(), r.samples, r.spacing_m, r.poses_source == "track" ? "track.csv" : "the plan",
                r.poses, r.sensor_width_m);
-  line("sensor on inspection segments", r.sensor_on);
+  line("sensor on runs (segments, border passes, their turns)", r.sensor_on);
   line("sensor always on", r.always_on);
   const auto& g = r.grid;
   std::fprintf(stderr, "the grid's own count: %.2f%% of free cells, %.2f%% of traversable cells\n",

@@ -78,6 +78,10 @@ class Sweeper {
       in_sweep_ = false;
       return;
     }
+    // Standing still (a run of one waypoint driven straight through: no
+    // turn but the normals' rounding, ~1e-9 rad): nothing moves, so no
+    // sweep starts, as on the track, where the robot drives through.
+    if (dist == 0 && std::abs(phi) < 1e-6) return;
     if (!in_sweep_) {
       ++sweep_;
       in_sweep_ = true;
@@ -198,7 +202,11 @@ std::vector<SensorPose> posesFromWaypoints(const GridAssets& assets, const std::
     p.normal = normal(w[n]);
     if (n > 0) {  // arrival, with the incoming leg's heading
       p.heading = heading;
-      p.scan = on_segment(n - 1) && on_segment(n);
+      // Turning in place on a run's waypoint, its first and last included:
+      // the sensor is on from the run's first cell to its last, so the turns
+      // into and out of the run scan their sectors (at the seam they scan
+      // the half cell beyond the last waypoint, which no leg reaches).
+      p.scan = scans(w[n].kind);
       poses.push_back(p);
     }
     if (n + 1 < w.size()) {

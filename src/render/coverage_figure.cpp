@@ -20,7 +20,7 @@ std::vector<std::string> title(const skin::CoverageReport& r, const char* first)
   std::snprintf(a, sizeof a, "%s: %.2f%% of %.1f m2 of traversable skin scanned", first,
                 s.skin_area_m2 > 0 ? 100 * s.scanned_area_m2 / s.skin_area_m2 : 100.0, s.skin_area_m2);
   std::snprintf(b, sizeof b,
-                "sensor %.2f m on inspection segments, poses from %s, skin from the %s; mean passes %.2f; "
+                "sensor %.2f m on runs and their turns, poses from %s, skin from the %s; mean passes %.2f; "
                 "%zu unscanned patches, %.2f m2",
                 r.sensor_width_m, r.poses_source == "track" ? "track.csv" : "the plan", r.skin_source.c_str(),
                 s.mean_passes_scanned, r.sensor_on.patches.size(), s.area_by_passes[0]);

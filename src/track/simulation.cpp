@@ -55,11 +55,13 @@ class Tracker {
     std::size_t k = n > 1 ? 1 : n;
     bool outside = false;
     double deviation_sum = 0;
+    double last_v = -1;  // the previous step's forward speed (none before the first)
     sweep_[1].place(truth);
     if (n > 1 && onInspectionLeg(1)) sweep_[0].place(truth);
     for (;; ++result_.steps) {
       const Pose pose = surface_.pose(truth);
       const PlanarState seen = surface_.planar().state(pose);
+      const std::size_t k_before = k;
       while (k < n && reached(seen, k)) ++k;
       const bool done = k >= n;
       const int target = int(std::min(k, n - 1));
@@ -69,14 +71,22 @@ class Tracker {
       WorstPlace& w = worst_[std::size_t(target)];
       if (dev > w.deviation)
         w = {target, plan_.waypoints[std::size_t(target)].cell, result_.steps * s_.dt, dev, seen, pose.position};
-      if (done || result_.steps % s_.every == 0)
+      const UnicycleCommand command = done ? UnicycleCommand{} : controller_.command(seen, targets_[k]);
+      // Besides every N-th step, the steps where the target changes and
+      // where a turn in place ends (the robot starts to drive): between two
+      // rows the robot then heads for one target, and a turn in place is
+      // written whole, so `coverage --track` sees the sensor's turns at a
+      // run's ends as they are (issue 13).
+      const bool turn_ends = result_.steps > 0 && command.v > 0 && last_v == 0;
+      if (done || result_.steps % s_.every == 0 || k != k_before || turn_ends)
         result_.samples.push_back({result_.steps * s_.dt, seen, pose, target});
       if (done) {
         result_.completed = true;
         break;
       }
       if (result_.steps >= result_.max_steps) break;
-      PlanarState next = integrate(truth, controller_.command(seen, targets_[k]), s_.dt, truth.rho);
+      last_v = command.v;
+      PlanarState next = integrate(truth, command, s_.dt, truth.rho);
       next.rho = surface_.rho(next.theta, next.z);
       if (!std::isfinite(next.rho)) next.rho = truth.rho;  // off the surface: keep the last radius
       const bool out = next.theta < g.theta_min || next.theta >= g.theta_min + 2 * M_PI;

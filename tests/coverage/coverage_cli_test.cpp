@@ -127,6 +127,12 @@ TEST(CoverageCli, TrackScansTheSameRunsAsThePlanBorderPassesIncluded) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto p = nlohmann::json::parse(slurp(from_plan / "coverage.json"));
   const auto t = nlohmann::json::parse(slurp(from_track / "coverage.json"));
-  EXPECT_EQ(t["sensor_on"]["sweeps"], p["sensor_on"]["sweeps"]);
+  // One sweep per run (its turns included) on both. The plan turns in place
+  // at every waypoint, the track only where the turn exceeds its heading
+  // threshold, so a one-cell run the path crosses nearly straight is a
+  // sweep (scanning a sliver) in the plan alone: 233 against 228 here. The
+  // inspect-only rule this guards against gave 171 against 207.
+  const double ps = p["sensor_on"]["sweeps"].get<double>(), ts = t["sensor_on"]["sweeps"].get<double>();
+  EXPECT_NEAR(ts, ps, 0.04 * ps);
   EXPECT_GT(t["sensor_on"]["scanned_percent"].get<double>(), p["sensor_on"]["scanned_percent"].get<double>() - 2);
 }

@@ -187,7 +187,7 @@ TEST(SweepCounter, TurningInPlaceSweepsADisk) {
   EXPECT_NEAR(s.area_by_passes[1], exact, kTol * exact);
 }
 
-TEST(SweepCounter, PosesFromWaypointsScanOnlyAlongSegments) {
+TEST(SweepCounter, PosesFromWaypointsScanAlongRunsAndTheirTurns) {
   const Radius r = [](double) { return 1.0; };
   const GridAssets a = revolution(40, 10, 0.2, r);
   std::vector<Waypoint> w;
@@ -208,12 +208,61 @@ TEST(SweepCounter, PosesFromWaypointsScanOnlyAlongSegments) {
   add(2, 5, WaypointKind::inspect, 2);
   const std::vector<SensorPose> poses = posesFromWaypoints(a, w);
   ASSERT_EQ(poses.size(), 2 * w.size() - 2);
-  // departure 0, arrival 1, departure 1, arrival 2, departure 2, ...
-  const bool expected[] = {true, true, true, false, false, false, false, false, false, false};
+  // departure 0, arrival 1, departure 1, arrival 2, departure 2, ...: on
+  // along segment 0's legs and turning on its waypoints (its last, 2,
+  // included), off on the connection, on turning on the one-cell segment 1.
+  const bool expected[] = {true, true, true, true, false, false, false, true, false, true};
   for (std::size_t n = 0; n < poses.size(); ++n) EXPECT_EQ(poses[n].scan, expected[n]) << n;
   EXPECT_EQ(poses[0].position, w[0].position);
   EXPECT_EQ(poses[1].position, w[1].position);
   EXPECT_GT(poses[4].heading.normalized().dot(a.frame.ez()), 0.99);  // turned towards (2, 3)
+}
+
+// A segment that ends beside the seam (row 0) stops half a cell short of
+// it: no leg may cross. Turning in place there with the sensor on scans the
+// half cell beyond the last waypoint, on the side the turn sweeps (the
+// quarter disc behind the line as it turns towards the next column); the
+// connection along the seam, sensor off, scans nothing.
+TEST(SweepCounter, TurnsAtARunsEndScanTheHalfCellBesideTheSeam) {
+  const Radius r = [](double) { return 1.0; };
+  const GridAssets a = revolution(40, 20, 0.2, r);
+  const GridGeometry& g = a.geometry;
+  std::vector<Waypoint> w;
+  const auto add = [&](int i, int j, WaypointKind kind, int seg) {
+    Waypoint p;
+    p.cell = {i, j};
+    p.kind = kind;
+    p.segment = seg;
+    p.position = a.point(i, j);
+    p.normal = a.normalAt(i, j);
+    w.push_back(p);
+  };
+  const int j0 = 5, j1 = 9;
+  for (int i = 10; i >= 0; --i) add(i, j0, WaypointKind::inspect, 0);  // towards the seam
+  for (int j = j0 + 1; j < j1; ++j) add(0, j, WaypointKind::connect, 1);
+  for (int i = 0; i <= 10; ++i) add(i, j1, WaypointKind::inspect, 1);  // away from it
+  const SkinSamples skin = skinFromGrid(a, {0.01, 1});
+  SweepSettings st;
+  st.sensor_width = kWidth;
+  const SweepResult res = countPasses(skin, posesFromWaypoints(a, w), st);
+  // The half cell between row 0's centre and the seam, in three stretches
+  // of z: behind the turn at the end of segment 0, between the columns, and
+  // beyond the turn into segment 1.
+  const double edge = g.theta_min + 0.5 * g.dtheta, z0 = g.axial(j0), z1 = g.axial(j1);
+  double behind = 0, behind_hit = 0, between = 0, between_hit = 0, beyond = 0, beyond_hit = 0;
+  for (std::size_t n = 0; n < skin.size(); ++n) {
+    const SkinSample& p = skin.samples[n];
+    if (p.theta > edge - 1e-6) continue;
+    const double hit = res.passes[n] > 0 ? p.area : 0;
+    if (p.axial > z0 - 0.35 && p.axial < z0 - 0.02) behind += p.area, behind_hit += hit;
+    if (p.axial > z0 + 0.02 && p.axial < z1 - 0.02) between += p.area, between_hit += hit;
+    if (p.axial > z1 + 0.02 && p.axial < z1 + 0.35) beyond += p.area, beyond_hit += hit;
+  }
+  ASSERT_GT(behind, 0);
+  ASSERT_GT(between, 0);
+  EXPECT_NEAR(behind_hit, behind, 1e-9 + 0.01 * behind);
+  EXPECT_NEAR(beyond_hit, beyond, 1e-9 + 0.01 * beyond);
+  EXPECT_LT(between_hit, 0.01 * between);
 }
 
 TEST(SweepCounter, RefusesWidthsThatCannotScan) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "climbcover/track/track_files.hpp"
 #include "../support/error_of.hpp"
 #include "export_fixture.hpp"
@@ -118,7 +120,42 @@ TEST(Simulation, SameInputsGiveIdenticalFiles) {
   const track::TrackResult r1 = simulate(a, p, s), r2 = simulate(a, p, s);
   EXPECT_EQ(track::trackCsv(r1), track::trackCsv(r2));
   EXPECT_EQ(track::trackJson(r1, s), track::trackJson(r2, s));
-  EXPECT_EQ(r1.samples.size(), r1.steps / 7 + 1 + (r1.steps % 7 != 0));
+  // Every 7th step and the last, and besides them only the steps where the
+  // target changes or a turn in place ends.
+  std::size_t regular = 0;
+  for (const track::TrackSample& t : r1.samples) {
+    const long step = std::lround(t.time / s.dt);
+    regular += step % 7 == 0 || std::size_t(step) == r1.steps;
+  }
+  EXPECT_EQ(regular, r1.steps / 7 + 1 + (r1.steps % 7 != 0));
+  EXPECT_LE(r1.samples.size(), regular + 2 * p.waypoints.size());
+}
+
+// Between two rows of track.csv the robot heads for one target, and a turn
+// in place is written whole (issue 13: coverage --track scans the turns on
+// a run's waypoints, and must see where they begin and end).
+TEST(Simulation, WritesARowWhereTheTargetChangesAndWhereATurnEnds) {
+  const GridAssets a = cylinder(48, 40, 2.5);
+  const Plan p = handPlan(a, {{5, 5}, {6, 5}, {7, 5}, {7, 6}, {7, 7}}, 0.8);  // a right angle at (7, 5)
+  TrackSettings s;
+  s.every = 1'000'000;  // no regular rows but the first
+  const track::TrackResult r = simulate(a, p, s);
+  ASSERT_TRUE(r.completed);
+  // Each target gets a row at the step it becomes the target.
+  std::vector<int> firsts;
+  for (std::size_t n = 0; n < r.samples.size(); ++n)
+    if (n == 0 || r.samples[n].waypoint != r.samples[n - 1].waypoint) firsts.push_back(r.samples[n].waypoint);
+  EXPECT_EQ(firsts, (std::vector<int>{1, 2, 3, 4}));
+  // At (7, 5) the robot turns in place by about pi/2 with target 3: the row
+  // where 3 becomes the target and the row where the turn ends share the
+  // position, and the next row (the last) is away from it.
+  bool turn = false;
+  for (std::size_t n = 0; n + 2 < r.samples.size(); ++n) {
+    const track::TrackSample &t0 = r.samples[n], &t1 = r.samples[n + 1];
+    if (t0.waypoint != 3 || t1.waypoint != 3) continue;
+    turn = turn || ((t1.pose.position - t0.pose.position).norm() < 1e-12 && std::abs(t1.state.psi - t0.state.psi) > 1.3);
+  }
+  EXPECT_TRUE(turn);
 }
 
 TEST(Simulation, ANonConvergingRunStopsAtTheStepLimit) {

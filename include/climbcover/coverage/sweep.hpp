@@ -38,9 +38,13 @@ struct SensorPose {
 // The plan's path as poses: at each waypoint the robot arrives with the
 // heading of the leg it came along and turns in place to the next leg's
 // (the paper's controller), so each waypoint gives two poses (one for the
-// first and last). The sensor is on exactly while the robot is on an
-// inspection segment: along a leg between two `inspect` waypoints of the
-// same segment, and turning at a waypoint between two such legs.
+// first and last). The sensor is on exactly while the robot is on a run (an
+// inspection segment or a border pass, `scans`): along a leg between two
+// waypoints of the same run, and turning in place at any waypoint of a run,
+// its first and last included (the sensor is switched on at the run's first
+// cell and off when the robot leaves its last: the turns into and out of
+// the run scan their disc sectors; beside the seam, where no leg may go,
+// they scan the half cell beyond the run's last waypoint).
 std::vector<SensorPose> posesFromWaypoints(const GridAssets& assets, const std::vector<Waypoint>& waypoints);
 
 // Maps a point near the skin to the skin (the footprint's projection).
