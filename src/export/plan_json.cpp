@@ -37,7 +37,9 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
                    {"covered_traversable_cells", s.coverage.covered_traversable_cells}};
   if (options.expected) {
     const ExpectedCoverage& e = *options.expected;
-    j["expected_skin_coverage"] = {{"model", "coverage: skin samples from the grid, sensor swept along the waypoints"},
+    j["expected_skin_coverage"] = {{"model",
+                                    "coverage: skin samples from the grid, sensor swept along the waypoints, on "
+                                    "along runs and their turns"},
                                    {"sample_spacing_m", e.sample_spacing_m},
                                    {"skin_area_m2", e.skin_area_m2},
                                    {"scanned_area_m2", e.scanned_area_m2},
