@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
 #include "climbcover/plan/sensor_footprint.hpp"
@@ -174,6 +175,157 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
     }
 }
 
+namespace {
+
+// Junctions of the travel order longer than this (transitions between
+// areas) are few and are tried for every pass; shorter ones are indexed by
+// the column of their start, and a pass tries only those whose start lies
+// within the columns where an insertion could still beat the best found.
+constexpr double kShortJunctionM = 3.0;
+
+// The travel order as a linked list of runs, with its junctions (run ->
+// next run, or run -> nothing at the end): cheapest insertion of a pass
+// looks only at the junctions near it, so inserting P passes into R runs
+// costs about P x (junctions within a few metres + long junctions) instead
+// of P x R (issue 13, "no growth beyond linear").
+class Junctions {
+ public:
+  Junctions(const GridAssets& a, const std::vector<InspectionSegment>& segments, std::vector<BorderPass>& passes,
+            const std::vector<RunRef>& route)
+      : a_(a), segments_(segments), passes_(passes), by_column_(std::size_t(a.geometry.j_max)) {
+    runs_ = route;
+    next_.assign(route.size(), -1);
+    for (std::size_t n = 0; n + 1 < route.size(); ++n) next_[n] = int(n + 1);
+    for (std::size_t n = 0; n < route.size(); ++n) add(int(n), n + 1 < route.size() ? int(n + 1) : -1);
+  }
+
+  // Inserts pass b where it adds the least travel: both directions, and for
+  // a loop the entries every len/16 cells (leaving from the cell before).
+  void insert(int b) {
+    BorderPass& p = passes_[std::size_t(b)];
+    int pj0 = p.cells.front().j, pj1 = pj0;
+    for (const CellIndex& c : p.cells) pj0 = std::min(pj0, c.j), pj1 = std::max(pj1, c.j);
+    best_ = Choice{};
+    for (int q : long_) consider(q, p);
+    const double dz = a_.geometry.dz;
+    const int j_max = a_.geometry.j_max;
+    for (int d = 0;; ++d) {
+      // Any junction starting d columns off the pass's columns adds at
+      // least dz d - kShortJunctionM (its start to the pass, less its length).
+      if (dz * d - kShortJunctionM > best_.cost) break;
+      const int lo = pj0 - d, hi = pj1 + d;
+      if (lo < 0 && hi >= j_max) break;
+      if (d == 0) {
+        for (int j = pj0; j <= pj1; ++j) considerColumn(j, p);
+      } else {
+        if (lo >= 0) considerColumn(lo, p);
+        if (hi < j_max) considerColumn(hi, p);
+      }
+    }
+    if (best_.junction < 0) throw std::logic_error("border passes: no junction to insert into");
+    if (p.closed) std::rotate(p.cells.begin(), p.cells.begin() + std::ptrdiff_t(best_.rotate), p.cells.end());
+    if (best_.reverse) std::reverse(p.cells.begin(), p.cells.end());
+    Junction& q = junctions_[std::size_t(best_.junction)];
+    q.alive = false;
+    const int node = int(runs_.size());
+    runs_.push_back({true, b});
+    next_.push_back(q.to);
+    next_[std::size_t(q.from)] = node;
+    const int from = q.from, to = q.to;  // add() may move junctions_
+    add(from, node);
+    add(node, to);
+  }
+
+  // The travel order, from the first run.
+  std::vector<RunRef> route() const {
+    std::vector<RunRef> out;
+    out.reserve(runs_.size());
+    for (int n = runs_.empty() ? -1 : 0; n >= 0; n = next_[std::size_t(n)]) out.push_back(runs_[std::size_t(n)]);
+    return out;
+  }
+
+ private:
+  struct Junction {
+    int from = -1, to = -1;  // nodes; to = -1: the end of the order
+    CellIndex x, y;
+    double length = 0;
+    bool alive = true;
+  };
+  struct Choice {
+    double cost = std::numeric_limits<double>::infinity();
+    int junction = -1;
+    std::size_t rotate = 0;
+    bool reverse = false;
+  };
+
+  CellIndex first(int node) const {
+    const RunRef& r = runs_[std::size_t(node)];
+    return r.border ? passes_[std::size_t(r.index)].begin() : segments_[std::size_t(r.index)].begin();
+  }
+  CellIndex last(int node) const {
+    const RunRef& r = runs_[std::size_t(node)];
+    return r.border ? passes_[std::size_t(r.index)].end() : segments_[std::size_t(r.index)].end();
+  }
+
+  void add(int from, int to) {
+    Junction q;
+    q.from = from;
+    q.to = to;
+    q.x = last(from);
+    q.y = to >= 0 ? first(to) : q.x;
+    q.length = to >= 0 ? skinDistance(a_, q.x, q.y) : 0;
+    const int id = int(junctions_.size());
+    junctions_.push_back(q);
+    if (q.length > kShortJunctionM)
+      long_.push_back(id);
+    else
+      by_column_[std::size_t(q.x.j)].push_back(id);
+  }
+
+  void considerColumn(int j, const BorderPass& p) {
+    for (int q : by_column_[std::size_t(j)]) consider(q, p);
+  }
+
+  // The cheapest way into junction q; kept when it beats the best so far,
+  // ties going to the older junction (the earlier in the first order).
+  void consider(int id, const BorderPass& p) {
+    const Junction& q = junctions_[std::size_t(id)];
+    if (!q.alive) return;
+    const bool has_next = q.to >= 0;
+    Choice c;
+    c.junction = id;
+    const std::size_t len = p.cells.size();
+    if (p.closed) {
+      // Enter at a cell near x, go round, leave from the cell before it.
+      const std::size_t stride = std::max<std::size_t>(1, len / 16);
+      for (std::size_t r = 0; r < len; r += stride) {
+        const double cost = skinDistance(a_, q.x, p.cells[r]) +
+                            (has_next ? skinDistance(a_, p.cells[(r + len - 1) % len], q.y) : 0) - q.length;
+        if (cost < c.cost) c.cost = cost, c.rotate = r;
+      }
+    } else {
+      for (bool reverse : {false, true}) {
+        const CellIndex in = reverse ? p.end() : p.begin(), out = reverse ? p.begin() : p.end();
+        const double cost = skinDistance(a_, q.x, in) + (has_next ? skinDistance(a_, out, q.y) : 0) - q.length;
+        if (cost < c.cost) c.cost = cost, c.reverse = reverse;
+      }
+    }
+    if (c.cost < best_.cost || (c.cost == best_.cost && id < best_.junction)) best_ = c;
+  }
+
+  const GridAssets& a_;
+  const std::vector<InspectionSegment>& segments_;
+  std::vector<BorderPass>& passes_;
+  std::vector<RunRef> runs_;  // per node
+  std::vector<int> next_;     // per node, -1 at the end
+  std::vector<Junction> junctions_;
+  std::vector<std::vector<int>> by_column_;  // short junctions by the column of their start
+  std::vector<int> long_;
+  Choice best_;
+};
+
+}  // namespace
+
 void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment>& segments,
                         const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
   const auto first = [&](const RunRef& r) {
@@ -182,37 +334,12 @@ void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment
   const auto last = [&](const RunRef& r) {
     return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
   };
-  for (std::size_t b = 0; b < passes.size(); ++b) {
-    BorderPass& p = passes[b];
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t best_at = route.size();
-    bool best_reverse = false;
-    std::size_t best_rotate = 0;
-    const std::size_t len = p.cells.size();
-    for (std::size_t n = 1; n <= route.size(); ++n) {
-      const CellIndex x = last(route[n - 1]);
-      const bool has_next = n < route.size();
-      const CellIndex y = has_next ? first(route[n]) : x;
-      const double base = has_next ? skinDistance(a, x, y) : 0;
-      if (p.closed) {
-        // Enter at a cell near x, go round, leave from the cell before it.
-        const std::size_t stride = std::max<std::size_t>(1, len / 16);
-        for (std::size_t r = 0; r < len; r += stride) {
-          const double cost = skinDistance(a, x, p.cells[r]) +
-                              (has_next ? skinDistance(a, p.cells[(r + len - 1) % len], y) : 0) - base;
-          if (cost < best) best = cost, best_at = n, best_rotate = r, best_reverse = false;
-        }
-        continue;
-      }
-      for (bool reverse : {false, true}) {
-        const CellIndex in = reverse ? p.end() : p.begin(), out = reverse ? p.begin() : p.end();
-        const double cost = skinDistance(a, x, in) + (has_next ? skinDistance(a, out, y) : 0) - base;
-        if (cost < best) best = cost, best_at = n, best_reverse = reverse;
-      }
-    }
-    if (p.closed) std::rotate(p.cells.begin(), p.cells.begin() + std::ptrdiff_t(best_rotate), p.cells.end());
-    if (best_reverse) std::reverse(p.cells.begin(), p.cells.end());
-    route.insert(route.begin() + std::ptrdiff_t(best_at), RunRef{true, int(b)});
+  std::size_t b0 = 0;
+  if (route.empty() && !passes.empty()) route.push_back({true, int(b0++)});  // nothing to join: the first leads
+  if (!route.empty()) {
+    Junctions order(a, segments, passes, route);
+    for (std::size_t b = b0; b < passes.size(); ++b) order.insert(int(b));
+    route = order.route();
   }
   // Areas and junctions, in travel order. A pass trimmed to nothing here is
   // dropped below, so the cell before the next one is the end of the last

@@ -72,7 +72,11 @@ void addReachPasses(const Traversability& grids, int region, SensorFootprint& fo
 // before route[0]) where it adds the least travel, and sets its area from
 // `area_of` (per segment). Passes that begin where the run before them ends
 // (or end where the next begins) lose that cell, so that consecutive
-// waypoints stay distinct; a pass left empty is dropped.
+// waypoints stay distinct; a pass left empty is dropped. The order is a
+// linked list and its junctions are indexed by column, so each pass tries
+// only the junctions that could take it more cheaply than the best found
+// (and the few longer than 3 m): the same choice as trying every position,
+// in time linear in the runs rather than passes x runs.
 void insertBorderPasses(const GridAssets& assets, const std::vector<InspectionSegment>& segments,
                         const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route);
 
