@@ -157,10 +157,27 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
       bool placed = false;
       for (const Candidate& c : near) {
+        // The target's offset from the robot, in the robot's metric (the
+        // one SensorFootprint::line uses), to skip the directions whose line
+        // cannot pass over it: a cell under the line lies within half a
+        // cell of it along the travel direction. Skipping them changes no
+        // choice, and saves the line tracing of 8 directions per candidate
+        // (most of the plan's time on fine grids).
+        const std::size_t kf = g.index(c.f);
+        const double frm = fp.rowMetres(kf), fcm = fp.columnMetres(kf);
+        int off_i = i - c.f.i;
+        if (off_i > g.i_max / 2) off_i -= g.i_max;
+        if (off_i < -g.i_max / 2) off_i += g.i_max;
+        const double ou = off_i * frm, ov = (j - c.f.j) * fcm, slack = 0.5 * (frm + fcm) + 1e-9;
+        // Where the whole ring is shorter than the line (a nose tip) the
+        // line's rows wrap and the offset is ambiguous: no skipping there.
+        const bool ring_short = g.i_max * frm <= fp.width() + 2 * frm;
         for (int si = -1; si <= 1 && !placed; ++si)
           for (int sj = -1; sj <= 1 && !placed; ++sj) {
             const CellIndex n{c.f.i + si, c.f.j + sj};
             if ((!si && !sj) || !g.inside(n.i, n.j) || t.region[g.index(n)] != region) continue;
+            const double tu = si * frm, tv = sj * fcm;
+            if (!ring_short && std::abs(ou * tu + ov * tv) > slack * std::sqrt(tu * tu + tv * tv)) continue;
             bool hit = false;
             fp.line(c.f, si, sj, [&](std::size_t q) { hit = hit || q == k; });
             if (!hit) continue;
