@@ -30,6 +30,17 @@ void arc(std::vector<SensorPose>& out, const GridAssets& a, const Radius& r, dou
   out.back().scan = false;  // the sensor goes off at the segment's end
 }
 
+// A waypoint on cell (i, j) of the grid's surface.
+Waypoint waypointAt(const GridAssets& a, int i, int j, WaypointKind kind, int segment) {
+  Waypoint p;
+  p.cell = {i, j};
+  p.kind = kind;
+  p.segment = segment;
+  p.position = a.point(i, j);
+  p.normal = a.normalAt(i, j);
+  return p;
+}
+
 CoverageSummary run(const GridAssets& a, const std::vector<SensorPose>& poses, double spacing, bool always_on = false,
                     SweepResult* out = nullptr) {
   const SkinSamples skin = skinFromGrid(a, {spacing, 1});
@@ -191,15 +202,7 @@ TEST(SweepCounter, PosesFromWaypointsScanAlongRunsAndTheirTurns) {
   const Radius r = [](double) { return 1.0; };
   const GridAssets a = revolution(40, 10, 0.2, r);
   std::vector<Waypoint> w;
-  const auto add = [&](int i, int j, WaypointKind kind, int seg) {
-    Waypoint p;
-    p.cell = {i, j};
-    p.kind = kind;
-    p.segment = seg;
-    p.position = a.point(i, j);
-    p.normal = a.normalAt(i, j);
-    w.push_back(p);
-  };
+  const auto add = [&](int i, int j, WaypointKind kind, int seg) { w.push_back(waypointAt(a, i, j, kind, seg)); };
   add(0, 2, WaypointKind::inspect, 0);
   add(1, 2, WaypointKind::inspect, 0);
   add(2, 2, WaypointKind::inspect, 0);
@@ -228,15 +231,7 @@ TEST(SweepCounter, TurnsAtARunsEndScanTheHalfCellBesideTheSeam) {
   const GridAssets a = revolution(40, 20, 0.2, r);
   const GridGeometry& g = a.geometry;
   std::vector<Waypoint> w;
-  const auto add = [&](int i, int j, WaypointKind kind, int seg) {
-    Waypoint p;
-    p.cell = {i, j};
-    p.kind = kind;
-    p.segment = seg;
-    p.position = a.point(i, j);
-    p.normal = a.normalAt(i, j);
-    w.push_back(p);
-  };
+  const auto add = [&](int i, int j, WaypointKind kind, int seg) { w.push_back(waypointAt(a, i, j, kind, seg)); };
   const int j0 = 5, j1 = 9;
   for (int i = 10; i >= 0; --i) add(i, j0, WaypointKind::inspect, 0);  // towards the seam
   for (int j = j0 + 1; j < j1; ++j) add(0, j, WaypointKind::connect, 1);
