@@ -117,8 +117,8 @@ void runDensify(PrepareOptions& o, const Output& out) {
 void addPrepare(CLI::App& app, Output& out) {
   auto o = std::make_shared<PrepareOptions>();
   CLI::App* sub = app.add_subcommand(
-      "prepare", "Unfold a mesh (with rules) or a labelled point cloud into grid assets (paper section 3.2)");
-  sub->add_option("input", o->input, "Mesh (any assimp format) or labelled cloud (.pcd, or .ply with a label field)")
+      "prepare", "Unfold a mesh (with rules) or a point cloud (labelled, or a scan) into grid assets (paper section 3.2)");
+  sub->add_option("input", o->input, "Mesh (any assimp format) or point cloud (.pcd, or a .ply without faces); a cloud without a label field is segmented")
       ->required();
   sub->add_option("-o,--output", o->output, "Assets folder to write (replaced atomically)")->required();
   addCommonOptions(sub, *o);

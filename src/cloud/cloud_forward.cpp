@@ -21,4 +21,12 @@ void estimateNormals(LabelledCloud& cloud, const CylFrame& frame, const NormalSe
   table().estimate_normals(cloud, frame, settings);
 }
 
+CloudRead readCloud(const std::filesystem::path& file, const LabelTable& labels, std::size_t max_points) {
+  return table().read_cloud(file, labels, max_points);
+}
+
+std::vector<std::int32_t> euclideanClusters(const std::vector<Eigen::Vector3f>& points, const ClusterSettings& settings) {
+  return table().euclidean_clusters(points, settings);
+}
+
 }  // namespace climbcover::cloud

@@ -1,4 +1,4 @@
-// PCL is included only here and in normals.cpp.
+// PCL is included only here, in normals.cpp and in clusters.cpp.
 #include "climbcover/cloud/cloud_io.hpp"
 
 #include <pcl/PCLPointCloud2.h>
@@ -63,7 +63,8 @@ void quietPcl() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
 
 }  // namespace
 
-LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, std::size_t max_points) {
+namespace {
+CloudRead readAnyCloud(const fs::path& file, const LabelTable& labels, std::size_t max_points, bool require_labels) {
   quietPcl();
   const std::string name = file.string();
   std::error_code ec;
@@ -98,7 +99,8 @@ LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, 
   const pcl::PCLPointField* fz = field(blob, {"z"});
   const pcl::PCLPointField* fl = field(blob, {"label", "scalar_label", "scalar_Label", "Label", "classification"});
   if (!fx || !fy || !fz) throw InputError(name, "has no x, y, z fields");
-  if (!fl) throw InputError(name, "has no 'label' field (expected a per-point label, e.g. PCL PointXYZL)");
+  if (!fl && require_labels)
+    throw InputError(name, "has no 'label' field (expected a per-point label, e.g. PCL PointXYZL)");
   const pcl::PCLPointField* fnx = field(blob, {"normal_x", "nx"});
   const pcl::PCLPointField* fny = field(blob, {"normal_y", "ny"});
   const pcl::PCLPointField* fnz = field(blob, {"normal_z", "nz"});
@@ -106,7 +108,9 @@ LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, 
   for (const pcl::PCLPointField* f : {fx, fy, fz, fl, fnx, fny, fnz})
     if (f && f->offset + typeSize(f->datatype) > blob.point_step) throw InputError(name, "field '" + f->name + "' lies outside the point record");
 
-  LabelledCloud cloud;
+  CloudRead read;
+  read.labelled = fl != nullptr;
+  LabelledCloud& cloud = read.cloud;
   cloud.points.resize(n);
   cloud.labels.resize(n);
   if (normals) cloud.normals.resize(n);
@@ -119,6 +123,15 @@ LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, 
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       throw InputError(name, "point " + std::to_string(k) + " has a non-finite coordinate");
     cloud.points[k] = Eigen::Vector3f(float(x), float(y), float(z));
+    if (normals) {
+      Eigen::Vector3f nv(float(scalar(rec + fnx->offset, fnx->datatype)), float(scalar(rec + fny->offset, fny->datatype)),
+                         float(scalar(rec + fnz->offset, fnz->datatype)));
+      cloud.normals[k] = nv.allFinite() && nv.norm() > 0 ? nv.normalized() : Eigen::Vector3f::Zero();
+    }
+    if (!fl) {
+      cloud.labels[k] = label::kFuselage;  // a scan: everything may be skin until segmented
+      continue;
+    }
     const double l = scalar(rec + fl->offset, fl->datatype);
     const bool integral = std::isfinite(l) && l >= 0 && l <= 255 && l == std::floor(l);
     if (!integral || !labels.find(LabelId(l))) {
@@ -130,16 +143,20 @@ LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, 
       continue;
     }
     cloud.labels[k] = LabelId(l);
-    if (normals) {
-      Eigen::Vector3f nv(float(scalar(rec + fnx->offset, fnx->datatype)), float(scalar(rec + fny->offset, fny->datatype)),
-                         float(scalar(rec + fnz->offset, fnz->datatype)));
-      cloud.normals[k] = nv.allFinite() && nv.norm() > 0 ? nv.normalized() : Eigen::Vector3f::Zero();
-    }
   }
   if (bad_labels > 0)
     throw InputError(name, std::to_string(bad_labels) + " points have a label the label table does not know (" +
                                first_bad + ")");
-  return cloud;
+  return read;
+}
+}  // namespace
+
+LabelledCloud readLabelledCloud(const fs::path& file, const LabelTable& labels, std::size_t max_points) {
+  return readAnyCloud(file, labels, max_points, true).cloud;
+}
+
+CloudRead readCloud(const fs::path& file, const LabelTable& labels, std::size_t max_points) {
+  return readAnyCloud(file, labels, max_points, false);
 }
 
 void writeLabelledCloud(const fs::path& file, const LabelledCloud& cloud) {

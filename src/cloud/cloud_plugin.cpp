@@ -3,6 +3,7 @@
 #include "climbcover/cloud/cloud_plugin.hpp"
 
 #include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/clusters.hpp"
 #include "climbcover/io/plugin.hpp"
 
 namespace {
@@ -11,6 +12,8 @@ const climbcover::cloud::PluginTable table{
     &climbcover::readLabelledCloud,
     &climbcover::writeLabelledCloud,
     &climbcover::estimateNormals,
+    &climbcover::readCloud,
+    &climbcover::euclideanClusters,
 };
 }  // namespace
 

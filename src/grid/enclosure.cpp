@@ -6,8 +6,38 @@
 #include <vector>
 
 namespace climbcover {
+namespace {
 
-EnclosureReport fillEnclosed(GridAssets& grid) {
+// The cells of label a, closed (dilated, then eroded) by a square of
+// 2k+1 cells, theta periodic; beyond the axial ends counts as inside for
+// the erosion, so that the ends do not eat the outline.
+std::vector<std::uint8_t> closedMask(const GridAssets& grid, LabelId a, int k) {
+  const GridGeometry& g = grid.geometry;
+  std::vector<std::uint8_t> mask(g.cells(), 0);
+  for (std::size_t c = 0; c < g.cells(); ++c) mask[c] = grid.label[c] == a;
+  if (k <= 0) return mask;
+  auto sweep = [&](const std::vector<std::uint8_t>& in, bool dilate) {
+    std::vector<std::uint8_t> out(in.size(), 0);
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j) {
+        bool any = false, all = true;
+        for (int di = -k; di <= k; ++di)
+          for (int dj = -k; dj <= k; ++dj) {
+            const int jj = j + dj;
+            const bool v = jj < 0 || jj >= g.j_max ? !dilate : in[g.index(g.wrapRow(i + di), jj)] != 0;
+            any = any || v;
+            all = all && v;
+          }
+        out[g.index(i, j)] = dilate ? any : all;
+      }
+    return out;
+  };
+  return sweep(sweep(mask, true), false);
+}
+
+}  // namespace
+
+EnclosureReport fillEnclosed(GridAssets& grid, int close_cells) {
   const GridGeometry& g = grid.geometry;
   EnclosureReport rep;
   if (g.cells() == 0) return rep;
@@ -20,6 +50,8 @@ EnclosureReport fillEnclosed(GridAssets& grid) {
   for (const LabelInfo& info : grid.labels.all()) {
     if (!info.attached || !present[info.id]) continue;
     const LabelId a = info.id;
+    // The outline, closed over gaps of up to 2 * close_cells cells when asked.
+    const std::vector<std::uint8_t> wall = closedMask(grid, a, close_cells);
     // Only the columns [j0, j1] that hold A cells can hold cells enclosed by
     // A: every column outside them is a full ring of non-A cells, connected
     // to the axial end on its side. So the flood runs in that slab, seeded
@@ -28,7 +60,7 @@ EnclosureReport fillEnclosed(GridAssets& grid) {
     int j0 = g.j_max, j1 = -1;
     for (int i = 0; i < g.i_max; ++i)
       for (int j = 0; j < g.j_max; ++j)
-        if (grid.label[g.index(i, j)] == a) {
+        if (wall[g.index(i, j)]) {
           j0 = std::min(j0, j);
           j1 = std::max(j1, j);
         }
@@ -38,7 +70,7 @@ EnclosureReport fillEnclosed(GridAssets& grid) {
     queue.clear();
     auto visit = [&](int i, int j) {
       const std::size_t s = std::size_t(i) * std::size_t(width) + std::size_t(j - j0);
-      if (outside[s] || grid.label[g.index(i, j)] == a) return;
+      if (outside[s] || wall[g.index(i, j)]) return;
       outside[s] = 1;
       queue.push_back(s);
     };

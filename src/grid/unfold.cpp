@@ -110,7 +110,7 @@ UnfoldResult unfoldSamples(const SampleSource& source, const CylFrame& frame, co
   fp.skin_reach = settings.skin_reach;
   fp.rule.tie_break = settings.tie_break;
   const SurfaceReport surface = reduceSurface(source, labels, fp, grid);
-  const EnclosureReport enclosure = fillEnclosed(grid);
+  const EnclosureReport enclosure = fillEnclosed(grid, settings.close_footprints);
   HoleSettings hs;
   hs.max_gap = settings.hole_max_gap;
   const HoleReport holes = fillHoles(grid, hs);

@@ -13,10 +13,15 @@
 #include "climbcover/mesh/densify.hpp"
 #include "climbcover/mesh/mesh_import.hpp"
 #include "climbcover/mesh/rules.hpp"
+#include "climbcover/segment/segment_cloud.hpp"
 
 namespace climbcover {
 namespace fs = std::filesystem;
 namespace {
+
+// Metres: the gaps a segmented scan's footprint outlines may have, where a
+// thin trailing edge runs within the skin tolerance (closed before filling).
+constexpr double kScanOutlineGap = 1.5;
 
 class Timer {
  public:
@@ -81,6 +86,20 @@ nlohmann::json frameOptions(const PrepareSettings& s) {
   return j;
 }
 
+// One progress line for the skin model, one per piece.
+void sayPieces(const Progress& progress, const LabelTable& labels, const SegmentReport& r, const std::string& unit) {
+  if (r.ran)
+    say(progress, "segment: skin model on " + std::to_string(r.fitted_slices) + " slices, barrel radius " +
+                      std::to_string(r.barrel_radius) + " m; " + std::to_string(r.pieces.size()) + " appendages, " +
+                      std::to_string(r.appendage_triangles) + " " + unit +
+                      (r.stray_points ? "; " + std::to_string(r.stray_points) + " stray points dropped" : ""));
+  for (const Appendage& a : r.pieces)
+    say(progress, "segment:   " + labels.name(a.label) + ": " + std::to_string(a.triangles) + " " + unit + ", " +
+                      std::to_string(a.area) + " m2, axial " + std::to_string(a.z_lo) + " .. " + std::to_string(a.z_hi) +
+                      " m, azimuth " + std::to_string(a.azimuth_deg) + " deg, reach " + std::to_string(a.reach) +
+                      " m, flatness " + std::to_string(a.flatness));
+}
+
 // Cuts the skin parts of d.mesh into skin and appendages (segment_mesh.hpp);
 // true when a triangle changed label.
 bool segment(DenseMesh& d, const PrepareSettings& s, const fs::path& input, const Progress& progress,
@@ -99,17 +118,25 @@ bool segment(DenseMesh& d, const PrepareSettings& s, const fs::path& input, cons
   for (std::size_t k = 0; k < d.cloud.size(); ++k)
     if (geometry || d.cloud.labels[k] == label::kFuselage) pts.push_back(d.cloud.points[k].cast<double>());
   d.segmentation = namingInput(input, [&] { return segmentMesh(d.mesh, d.labels, d.frame, pts, segmentable, s.segment); });
-  const SegmentReport& r = d.segmentation;
-  if (r.ran)
-    say(progress, "segment: skin model on " + std::to_string(r.fitted_slices) + " slices, barrel radius " +
-                      std::to_string(r.barrel_radius) + " m; " + std::to_string(r.pieces.size()) + " appendages, " +
-                      std::to_string(r.appendage_triangles) + " triangles");
-  for (const Appendage& a : r.pieces)
-    say(progress, "segment:   " + d.labels.name(a.label) + ": " + std::to_string(a.triangles) + " triangles, " +
-                      std::to_string(a.area) + " m2, axial " + std::to_string(a.z_lo) + " .. " + std::to_string(a.z_hi) +
-                      " m, azimuth " + std::to_string(a.azimuth_deg) + " deg, reach " + std::to_string(a.reach) +
-                      " m, flatness " + std::to_string(a.flatness));
-  return r.changed;
+  sayPieces(progress, d.labels, d.segmentation, "triangles");
+  return d.segmentation.changed;
+}
+
+// A scan without labels (segment_cloud.hpp): appendage points take their
+// class's label, then the frame is fitted again to the skin alone.
+void segmentScan(PrepareResult& r, LabelTable& labels, CylFrame& frame, const PrepareSettings& s, const fs::path& input,
+                 const Progress& progress) {
+  if (s.segment.mode == SegmentMode::kRules)
+    throw InputError(input.string(), "has no label field: --segment rules needs labelled points (auto or geometry "
+                                     "finds the skin and the appendages)");
+  Timer t(&r.timings, "segment");
+  const Clusterer cluster = [](const std::vector<Eigen::Vector3f>& pts, double tol, std::size_t min_points) {
+    return cloud::euclideanClusters(pts, ClusterSettings{tol, min_points});
+  };
+  say(progress, "segment: no label field; finding the skin and the appendages (PCL Euclidean clustering)");
+  r.segmentation = namingInput(input, [&] { return segmentCloud(r.cloud, labels, frame, s.segment, cluster); });
+  sayPieces(progress, labels, r.segmentation, "points");
+  frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
 }
 
 }  // namespace
@@ -219,10 +246,16 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     if (s.surface == SurfaceMode::kExact)
       throw InputError("--surface", "exact needs a mesh; " + input.string() + " is a point cloud");
     labels = loadRules(s).labels();
-    Timer t(&r.timings, "read cloud");
-    say(progress, "read: " + input.string());
-    r.cloud = cloud::readLabelledCloud(input, labels, s.max_points);
+    CloudRead read;
+    {
+      Timer t(&r.timings, "read cloud");
+      say(progress, "read: " + input.string());
+      read = cloud::readCloud(input, labels, s.max_points);
+    }
+    r.cloud = std::move(read.cloud);
+    r.labelled_cloud = read.labelled;
     frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
+    if (!read.labelled) segmentScan(r, labels, frame, s, input, progress);
   }
   if (r.cloud.hasNormals()) {
     orientOutward(r.cloud, frame);  // face normals of the mesh, or the cloud file's own
@@ -238,7 +271,12 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
     Timer t(&r.timings, "unfold");
     if (s.surface == SurfaceMode::kPaper) {
       say(progress, "unfold: largest radius per cell (paper rule)");
-      u = namingInput(input, [&] { return unfold(r.cloud, frame, labels, s.unfold); });
+      UnfoldSettings us = s.unfold;
+      // A segmented scan's root outlines have gaps (enclosure.hpp): closed
+      // over about a metre (kScanOutlineGap), at least one cell each side.
+      if (r.segmentation.changed && !r.from_mesh)
+        us.close_footprints = std::max(1, int(std::lround(0.5 * kScanOutlineGap / s.unfold.dz)));
+      u = namingInput(input, [&] { return unfold(r.cloud, frame, labels, us); });
     } else {
       say(progress, "unfold: one ray per cell centre (exact surface)");
       const BodyExtent body = bodyExtent(r.cloud, frame, labels);
@@ -257,7 +295,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
   nlohmann::json src;
   src["input"] = input.string();
   src["sha256"] = io::sha256FileHex(input);
-  src["kind"] = r.from_mesh ? "mesh" : "cloud";
+  src["kind"] = r.from_mesh ? "mesh" : r.labelled_cloud ? "cloud" : "unlabelled cloud";
   src["rules"] = s.rules.empty() ? std::string("built-in") : s.rules;
   if (!s.rules.empty()) src["rules_sha256"] = io::sha256FileHex(s.rules);
   nlohmann::json opt;
@@ -275,7 +313,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
   src["options"] = opt;
   src["points"] = r.cloud.size();
   if (r.segmentation.changed) src["segmentation"] = {{"appendages", r.segmentation.pieces.size()},
-                                                     {"triangles", r.segmentation.appendage_triangles},
+                                                     {r.from_mesh ? "triangles" : "points", r.segmentation.appendage_triangles},
                                                      {"tolerance", r.segmentation.tolerance}};
   src["guard"] = {{"suspect_cells", r.guard.suspect_cells}, {"max_jump", r.guard.max_jump}};
   src["holes"] = {{"filled", u.report.holes_filled}, {"empty", u.report.holes_left_empty}};

@@ -4,6 +4,8 @@
 add_library(climbcover_segment STATIC
   skin_model.cpp
   segment_mesh.cpp
+  segment_cloud.cpp
+  piece_class.cpp
   radius_guard.cpp
 )
 target_link_libraries(climbcover_segment PUBLIC climbcover_core climbcover_mesh Eigen3::Eigen)

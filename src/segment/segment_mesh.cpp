@@ -1,26 +1,19 @@
 #include "climbcover/segment/segment_mesh.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
 
 #include "climbcover/core/error.hpp"
+#include "piece_class.hpp"
 
 namespace climbcover {
 namespace {
 
-// A fuselage is long: a closed body shorter than this many diameters (a
-// sphere, an engine pod alone) is refused rather than unfolded into nonsense.
-constexpr double kMinSlenderness = 2.0;
-// A piece is a lifting surface (wing, fin, stabilizer) when its area is a
-// plate: the smallest spread at most this fraction of the middle one.
-constexpr double kPlate = 0.35;
 // The rule Rules::keepingUnnamed gives the parts it keeps instead of dropping.
 const char* const kKeptUnnamed = "default (kept to segment)";
-// Pieces centred behind this fraction of the body length are the tail's.
-constexpr double kTailStart = 0.6;
 
 struct UnionFind {
   std::vector<std::uint32_t> p;
@@ -82,58 +75,14 @@ void describe(Piece& piece, const LabelledMesh& mesh, const CylFrame& frame, con
   Appendage& a = piece.info;
   a.triangles = piece.faces.size();
   a.part = mesh.parts[mesh.face_part[piece.faces.front()]].name;
-  a.z_lo = std::numeric_limits<double>::infinity();
-  a.z_hi = -a.z_lo;
-  Eigen::Vector2d dir(0, 0);
-  Eigen::Vector3d mean(0, 0, 0);
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  segment_detail::ShapeSums sums(frame);
   for (std::uint32_t f : piece.faces) {
     const auto& t = mesh.faces[f];
     const Eigen::Vector3d &p0 = mesh.vertices[t[0]], &p1 = mesh.vertices[t[1]], &p2 = mesh.vertices[t[2]];
-    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
-    const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
-    a.area += area;
-    mean += area * c;
-    second += area * c * c.transpose();
-    const Eigen::Vector3d d = c - frame.origin();
-    const Eigen::Vector2d xy(frame.ex().dot(d), frame.ey().dot(d));
-    if (xy.norm() > 0) dir += area * xy.normalized();
-    for (std::uint32_t v : t) {
-      const double z = frame.ez().dot(mesh.vertices[v] - frame.origin());
-      a.z_lo = std::min(a.z_lo, z);
-      a.z_hi = std::max(a.z_hi, z);
-      a.reach = std::max(a.reach, dist[v]);
-    }
+    sums.addArea((p0 + p1 + p2) / 3, 0.5 * (p1 - p0).cross(p2 - p0).norm());
+    for (std::uint32_t v : t) sums.addExtent(mesh.vertices[v], dist[v]);
   }
-  a.azimuth_deg = std::atan2(dir.y(), dir.x()) * 180 / M_PI;
-  if (a.area > 0) {
-    mean /= a.area;
-    const Eigen::Matrix3d cov = second / a.area - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-    const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
-    a.flatness = ev[1] > 0 ? std::sqrt(ev[0] / ev[1]) : 0;
-  }
-}
-
-LabelId appendageLabel(LabelTable& labels) {
-  if (const LabelInfo* l = labels.find(kAppendageLabel)) return l->id;
-  LabelInfo info;
-  info.id = labels.nextFreeId("segmentation");
-  info.name = kAppendageLabel;
-  info.color = {160, 32, 240};
-  info.traversable = false;
-  info.attached = true;
-  labels.add(info, "segmentation");
-  return info.id;
-}
-
-// The class of a piece from where it is and what shape it has (see the header).
-LabelId classify(const Appendage& a, double z_lo, double z_hi, double radius, const SegmentSettings& s,
-                 LabelTable& labels) {
-  if (a.reach < s.significant_reach * radius) return appendageLabel(labels);  // fairing, antenna, blister
-  const double t = z_hi > z_lo ? (0.5 * (a.z_lo + a.z_hi) - z_lo) / (z_hi - z_lo) : 0.5;
-  if (a.flatness < kPlate) return t > kTailStart ? label::kRearStabilizer : label::kWing;
-  return label::kEngine;
+  sums.finish(a);
 }
 
 }  // namespace
@@ -166,21 +115,9 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   // body that is no fuselage is then the rules' business, not an error.
   bool must = s.mode == SegmentMode::kGeometry;
   for (std::size_t p = 0; p < mesh.parts.size(); ++p) must = must || (segmentable[p] && mesh.parts[p].rule == kKeptUnnamed);
-  const double length = skin.zMax() - skin.zMin();
-  const bool slender = skin.fitted() && length >= kMinSlenderness * 2 * skin.maxRadius();
-  if (!must && !slender) return rep;
-  if (!skin.fitted())
-    throw InputError("not a fuselage: no cross-section along the axis is a closed curve (a wing or a plate alone?); "
-                     "label the parts with --rules and --segment rules");
-  if (!slender)
-    throw InputError("not a fuselage: the body is " + std::to_string(length) + " m long and " +
-                     std::to_string(2 * skin.maxRadius()) + " m across (a fuselage is at least " +
-                     std::to_string(int(kMinSlenderness)) + " diameters long); label its parts with --rules and "
-                     "--segment rules");
-  rep.ran = true;
-  rep.fitted_slices = skin.fittedSlices();
-  rep.barrel_radius = skin.maxRadius();
-  rep.tolerance = s.tolerance > 0 ? s.tolerance : std::max(0.1, 0.05 * skin.maxRadius());
+  if (!must && !segment_detail::slender(skin)) return rep;
+  segment_detail::requireFuselage(skin, "label the parts with --rules and --segment rules");
+  segment_detail::begin(rep, skin, s);
 
   const std::size_t nf = mesh.faces.size();
   std::vector<double> dist(mesh.vertices.size(), -std::numeric_limits<double>::infinity());
@@ -234,7 +171,7 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   };
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     Piece& p = pieces[k];
-    p.info.label = classify(p.info, skin.zMin(), skin.zMax(), rep.barrel_radius, s, labels);
+    p.info.label = segment_detail::classify(p.info, skin.zMin(), skin.zMax(), rep.barrel_radius, s, labels);
     const std::string cls = labels.name(p.info.label);
     const MeshPart from = mesh.parts[mesh.face_part[p.faces.front()]];
     const std::uint32_t id =

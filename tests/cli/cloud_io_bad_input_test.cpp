@@ -1,6 +1,9 @@
 // readLabelledCloud as a user meets it through `climbcover prepare CLOUD`
 // (issue 7, labelled clouds): exit 2, one line naming the file and what is
 // wrong, and no assets folder written.
+#include <array>
+#include <cmath>
+
 #include "bad_input.hpp"
 
 namespace fs = std::filesystem;
@@ -54,5 +57,45 @@ TEST(CloudIoBadInput, PcdWhoseHeaderLiesAboutItsSize) {
     SCOPED_TRACE(f.string());
     expectRefused(s, {"prepare", f.string(), "-q", "-o", (s / "a").string()}, {f.string()});
   }
+  EXPECT_FALSE(fs::exists(s / "a"));
+}
+
+// Scans without a label field (issue 17): segmented, or refused with one
+// line naming the file; never a crash.
+TEST(CloudIoBadInput, UnlabelledScans) {
+  Scratch s;
+  const std::string head = "ply\nformat ascii 1.0\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  auto ply = [&](const std::string& name, const std::vector<std::array<double, 3>>& pts) {
+    std::string body;
+    for (const auto& p : pts) body += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+    std::string h = head;
+    h.insert(h.find("property"), "element vertex " + std::to_string(pts.size()) + "\n");
+    return s.file(name, h + body);
+  };
+  std::vector<std::array<double, 3>> ten;
+  for (int k = 0; k < 10; ++k) ten.push_back({double(k), 0.1 * k, 0});
+  const fs::path few = ply("ten.ply", ten);
+  expectRefused(s, {"prepare", few.string(), "-q", "-o", (s / "a").string()}, {few.string(), "too few"});
+  std::vector<std::array<double, 3>> nan_scan = ten;
+  nan_scan[3][1] = std::nan("");
+  const fs::path nan = ply("nan.ply", nan_scan);
+  expectRefused(s, {"prepare", nan.string(), "-q", "-o", (s / "a").string()}, {nan.string(), "non-finite"});
+  // A barrel seen from one side only (a half shell), misaligned with the
+  // axes: assets or one line naming the file, never a crash.
+  std::vector<std::array<double, 3>> half;
+  for (double x = 0; x <= 20; x += 0.2)
+    for (double a = 0; a <= M_PI; a += 0.1)
+      half.push_back({0.8 * x + 0.6 * 2 * std::cos(a), 0.6 * x - 0.8 * 2 * std::cos(a), 2 * std::sin(a) + 5});
+  const fs::path side = ply("side.ply", half);
+  const CliResult r = runCli({"prepare", side.string(), "-q", "-o", (s / "b").string()}, s / "capture");
+  if (r.status != 0) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(side.string()), std::string::npos) << r.err;
+  } else {
+    EXPECT_TRUE(fs::exists(s / "b" / "grid.json"));
+  }
+  // Rules alone cannot label a scan: refused, naming the file.
+  expectRefused(s, {"prepare", side.string(), "-q", "--segment", "rules", "-o", (s / "a").string()},
+                {side.string(), "label field"});
   EXPECT_FALSE(fs::exists(s / "a"));
 }

@@ -155,3 +155,27 @@ TEST(FillEnclosed, NestedOutlinesTakeTheOuterPart) {
   fillEnclosed(b);
   for (int i = 1; i <= 5; ++i) EXPECT_EQ(text(b)[std::size_t(i)], ".FFFFFFF..") << i;
 }
+
+TEST(FillEnclosed, ClosingBridgesAScansGappedOutlineAndOnlyWhenAsked) {
+  // A root outline with a two-cell gap (a scan's thin trailing edge). Rows
+  // of skin around it: theta is periodic, the closing works across the seam.
+  const std::string sky = "............";
+  const std::vector<std::string> gapped = {
+      sky, sky, "..WWW..WW...", "..W......W..", "..W......W..", "..WWWWWWWW..", sky, sky,
+  };
+  GridAssets open = draw(gapped);
+  EXPECT_EQ(fillEnclosed(open).cells_filled, 0u);  // as a mesh: an open outline encloses nothing
+  GridAssets closed = draw(gapped);
+  const EnclosureReport r = fillEnclosed(closed, 1);
+  EXPECT_EQ(text(closed), (std::vector<std::string>{
+                              sky, sky, "..WWWWWWW...", "..WWWWWWWW..", "..WWWWWWWW..", "..WWWWWWWW..", sky, sky,
+                          }));
+  EXPECT_EQ(r.cells_filled, 14u);  // the gap (2) and the inside (12)
+  // A closed outline gives the same result with or without closing.
+  const std::string s10 = "..........";
+  GridAssets ring = draw({s10, s10, "..WWWWW...", "..W...W...", "..WWWWW...", s10, s10});
+  GridAssets ring_closed = ring;
+  fillEnclosed(ring);
+  fillEnclosed(ring_closed, 1);
+  EXPECT_EQ(text(ring), text(ring_closed));
+}

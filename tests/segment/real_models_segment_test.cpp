@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "climbcover/prepare/prepare.hpp"
+#include "footprint_iou.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define CLIMBCOVER_SANITIZED 1
@@ -37,41 +38,6 @@ PrepareSettings settings(SegmentMode mode, const fs::path& rules = {}) {
   return s;
 }
 
-bool attachedObstacle(const GridAssets& g, LabelId l) {
-  const LabelInfo* info = g.labels.find(l);
-  return info && info->attached;
-}
-
-// Intersection over union of the cells that attached parts' footprints
-// cover. The two grids may differ in frame and extent (the body's points
-// differ), so each cell of `a` is compared with the cell of `b` that holds
-// the same place on the aircraft, and the union counts both grids' cells.
-double attachedIoU(const GridAssets& a, const GridAssets& b) {
-  auto partner = [](const GridAssets& from, const GridAssets& to, std::size_t c) -> long {
-    const CellIndex ij = from.geometry.cell(c);
-    // The cell's surface point (its R; the two frames' axes differ slightly).
-    const double rho = std::isfinite(from.radius[c]) ? double(from.radius[c]) : 1.0;
-    const Eigen::Vector3d p = from.frame.toCartesian(rho, from.geometry.theta(ij.i), from.geometry.axial(ij.j));
-    const Cylindrical q = to.frame.toCylindrical(p);
-    const int j = to.geometry.colOf(q.axial);
-    if (j < 0 || j >= to.geometry.j_max) return -1;
-    return long(to.geometry.index(to.geometry.rowOf(q.theta), j));
-  };
-  std::size_t inter = 0, only_a = 0, only_b = 0;
-  for (std::size_t c = 0; c < a.label.size(); ++c) {
-    if (!attachedObstacle(a, a.label[c])) continue;
-    const long d = partner(a, b, c);
-    (d >= 0 && attachedObstacle(b, b.label[std::size_t(d)]) ? inter : only_a)++;
-  }
-  for (std::size_t c = 0; c < b.label.size(); ++c) {
-    if (!attachedObstacle(b, b.label[c])) continue;
-    const long d = partner(b, a, c);
-    if (!(d >= 0 && attachedObstacle(a, a.label[std::size_t(d)]))) ++only_b;
-  }
-  const std::size_t uni = inter + only_a + only_b;
-  return uni ? double(inter) / double(uni) : 1.0;
-}
-
 void expectSameGrid(const GridAssets& a, const GridAssets& b) {
   ASSERT_EQ(a.geometry.cells(), b.geometry.cells());
   EXPECT_EQ(a.label, b.label);
@@ -92,7 +58,7 @@ void namedPartsCase(const Named& n, double min_iou) {
   expectSameGrid(rules.assets.grid, autos.assets.grid);  // auto changes nothing where parts are separate
   const PrepareResult geo = prepare(n.mesh, settings(SegmentMode::kGeometry, n.rules));
   EXPECT_TRUE(geo.segmentation.changed);
-  const double iou = attachedIoU(rules.assets.grid, geo.assets.grid);
+  const double iou = test::attachedIoU(rules.assets.grid, geo.assets.grid);
   EXPECT_GE(iou, min_iou);
   std::printf("%s: attached-obstacle IoU geometry vs rules %.3f\n", n.mesh.filename().c_str(), iou);
 }

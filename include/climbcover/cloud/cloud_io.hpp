@@ -16,6 +16,15 @@ namespace climbcover {
 LabelledCloud readLabelledCloud(const std::filesystem::path& file, const LabelTable& labels,
                                 std::size_t max_points = 200'000'000);
 
+// A scan as it comes: the same reading, but a file without a label field is
+// accepted (issue 17); its points are then all labelled fuselage, for
+// segmentation to find the appendages, and `labelled` is false.
+struct CloudRead {
+  LabelledCloud cloud;
+  bool labelled = true;
+};
+CloudRead readCloud(const std::filesystem::path& file, const LabelTable& labels, std::size_t max_points = 200'000'000);
+
 // Writes binary PCD (by extension .pcd) or binary PLY (.ply), with normals
 // when the cloud has them. Atomic: written beside the target, then renamed.
 void writeLabelledCloud(const std::filesystem::path& file, const LabelledCloud& cloud);

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "climbcover/cloud/clusters.hpp"
+#include "climbcover/cloud/cloud_io.hpp"
 #include "climbcover/cloud/normals.hpp"
 #include "climbcover/core/cloud.hpp"
 #include "climbcover/core/labels.hpp"
@@ -23,19 +25,23 @@ inline constexpr const char* kPluginFile = "climbcover-cloud.so";
 inline constexpr const char* kPluginEntry = "climbcover_cloud_plugin";
 
 struct PluginTable {
-  static constexpr std::uint32_t kAbi = 1;
+  static constexpr std::uint32_t kAbi = 2;
   std::uint32_t abi;
   LabelledCloud (*read_labelled_cloud)(const std::filesystem::path&, const LabelTable&, std::size_t max_points);
   void (*write_labelled_cloud)(const std::filesystem::path&, const LabelledCloud&);
   void (*estimate_normals)(LabelledCloud&, const CylFrame&, const NormalSettings&);
+  CloudRead (*read_cloud)(const std::filesystem::path&, const LabelTable&, std::size_t max_points);
+  std::vector<std::int32_t> (*euclidean_clusters)(const std::vector<Eigen::Vector3f>&, const ClusterSettings&);
 };
 
-// The same contracts as climbcover::readLabelledCloud, writeLabelledCloud and
-// estimateNormals (cloud_io.hpp, normals.hpp), through the plugin. They throw
+// The same contracts as climbcover::readLabelledCloud, writeLabelledCloud,
+// estimateNormals, readCloud and euclideanClusters (cloud_io.hpp, normals.hpp, clusters.hpp), through the plugin. They throw
 // io::PluginError when the plugin is missing.
 LabelledCloud readLabelledCloud(const std::filesystem::path& file, const LabelTable& labels,
                                 std::size_t max_points = 200'000'000);
 void writeLabelledCloud(const std::filesystem::path& file, const LabelledCloud& cloud);
 void estimateNormals(LabelledCloud& cloud, const CylFrame& frame, const NormalSettings& settings);
+CloudRead readCloud(const std::filesystem::path& file, const LabelTable& labels, std::size_t max_points = 200'000'000);
+std::vector<std::int32_t> euclideanClusters(const std::vector<Eigen::Vector3f>& points, const ClusterSettings& settings);
 
 }  // namespace climbcover::cloud

@@ -25,10 +25,16 @@ struct EnclosureReport {
   std::size_t cells_filled = 0;  // cells relabelled to the enclosing part
 };
 
+// close_cells > 0 first closes each outline morphologically (dilation, then
+// erosion, by a square of 2 * close_cells + 1 cells): a scan's root outline
+// has gaps where a thin trailing edge leaves the skin within the
+// segmentation's tolerance, and an open outline encloses nothing. The
+// cells the closing adds take the part's label too. 0 (meshes, labelled
+// clouds): the outline as it is.
 // Relabels in place, attached labels in increasing id order; where outlines
 // nest (a fin root inside a wing root), the outer part covers the inner one.
 // Radius and normal are kept: skin cells keep their radius, empty cells stay
 // NaN for fillHoles to treat.
-EnclosureReport fillEnclosed(GridAssets& grid);
+EnclosureReport fillEnclosed(GridAssets& grid, int close_cells = 0);
 
 }  // namespace climbcover

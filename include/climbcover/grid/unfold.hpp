@@ -32,6 +32,7 @@ struct UnfoldSettings {
   double attach_tol = 0;
   int skin_reach = 3;    // cells searched for the skin radius under a footprint without skin
   int hole_max_gap = 4;  // longest run of sample-less cells interpolated (holes.hpp)
+  int close_footprints = 0;  // cells: footprint outlines closed before filling (enclosure.hpp); scans only
   TieBreak tie_break = TieBreak::kMajority;
   std::size_t max_cells = 50'000'000;  // refused (InputError) before anything is allocated
 };

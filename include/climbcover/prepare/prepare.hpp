@@ -1,5 +1,5 @@
 // `prepare`: a new aircraft, once. Mesh (any format) with rules, or a
-// labelled point cloud, in; grid assets out (paper section 3.2):
+// point cloud (labelled, or a scan that segmentation labels), in; grid assets out (paper section 3.2):
 //
 //   import (+rules) -> densify -> axis frame -> normals -> unfold -> assets
 //
@@ -56,6 +56,7 @@ struct PrepareResult {
   RadiusGuard guard;              // R checked after unfolding (radius_guard.hpp)
   std::size_t input_triangles = 0;
   bool from_mesh = false;
+  bool labelled_cloud = true;     // cloud input: false for a scan without a label field (segmented)
 };
 
 using Progress = std::function<void(const std::string&)>;

@@ -55,7 +55,7 @@ struct SegmentSettings {
 struct Appendage {
   LabelId label = label::kEmpty;
   std::string part;         // the part its first triangle came from
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;      // a cloud's piece: points
   double area = 0;          // m^2
   double z_lo = 0, z_hi = 0;  // axial range in the frame
   double azimuth_deg = 0;   // area-weighted direction from the skin's centre; 90 = top
@@ -69,9 +69,10 @@ struct SegmentReport {
   double tolerance = 0;          // as used
   double barrel_radius = 0;
   int fitted_slices = 0;
-  std::size_t skin_triangles = 0;
-  std::size_t appendage_triangles = 0;
+  std::size_t skin_triangles = 0;       // of a cloud (segment_cloud.hpp): points
+  std::size_t appendage_triangles = 0;  // of a cloud: points
   std::size_t bumps = 0;         // pieces left as skin (bump_reach)
+  std::size_t stray_points = 0;  // clouds: points of appendage clusters too small to be one, dropped
   std::vector<Appendage> pieces; // largest area first
 };
 
