@@ -132,7 +132,7 @@ TEST(SegmentCloud, RefusesTooFewPointsAndWhatIsNoFuselage) {
 
 // The "Done when": a cloud sampled from the example mesh with 2 mm
 // noise and no labels, here also turned and moved off the axes, against
-// the mesh with its rules. Coarse for CI (7.2 deg x 0.72 m, 0.3 m
+// the mesh with its rules. Coarse for CI (7.2 deg x 0.72 m, 0.36 m
 // sampling); CLIMBCOVER_SEGMENT_FULL=1 runs the paper's grid on a 0.15 m
 // sampling, the figure docs/segmentation.md gives. Not under the
 // sanitizers (about 30 s there): the SegmentCloud tests and the CLI's bad
@@ -151,14 +151,20 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   if (full) s.unfold.dtheta_deg = 3.6, s.unfold.dz = 0.24;
   const PrepareResult truth = prepare(mesh, s);
 
-  PrepareSettings ds = s;
-  ds.max_edge = full ? 0.15 : 0.3;
-  const DenseMesh dense = importAndDensify(mesh, ds, {}, nullptr);
+  // The scan: the dense cloud the mesh was unfolded from (0.36 m edges on
+  // this grid), or a finer sampling for the full size, without its labels.
+  LabelledCloud sampled;
+  if (full) {
+    PrepareSettings ds = s;
+    ds.max_edge = 0.15;
+    sampled = importAndDensify(mesh, ds, {}, nullptr).cloud;
+  }
+  const std::vector<Eigen::Vector3f>& source = full ? sampled.points : truth.cloud.points;
   const Eigen::Isometry3d move =
       Eigen::Translation3d(3, -5, 2) * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized());
   Noise noise;
   std::vector<Eigen::Vector3f> pts;
-  for (const auto& p : dense.cloud.points) {
+  for (const auto& p : source) {
     const Eigen::Vector3d q = move * p.cast<double>();
     pts.push_back((q + Eigen::Vector3d(noise.gauss(0.002), noise.gauss(0.002), noise.gauss(0.002))).cast<float>());
   }
@@ -173,7 +179,7 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   ASSERT_TRUE(scan.segmentation.changed);
   const double iou = test::attachedIoU(truth.assets.grid, scan.assets.grid, move);
   std::printf("example scan (2 mm noise, moved): attached-obstacle IoU vs the labelled mesh %.3f\n", iou);
-  // Measured 0.61 here, 0.80 at the full size: short of the 0.85,
+  // Measured 0.63 here, 0.80 at the full size: short of the 0.85,
   // because the mesh's footprints include the wing where it runs hidden
   // under the belly fairing within attach_tol (0.72 m on this grid), which
   // no scan of the outside can see (docs/segmentation.md). Held so that it
