@@ -134,7 +134,11 @@ void segmentScan(PrepareResult& r, LabelTable& labels, CylFrame& frame, const Pr
     return cloud::euclideanClusters(pts, ClusterSettings{tol, min_points});
   };
   say(progress, "segment: no label field; finding the skin and the appendages (PCL Euclidean clustering)");
-  r.segmentation = namingInput(input, [&] { return segmentCloud(r.cloud, labels, frame, s.segment, cluster); });
+  // A scan may see one side only: a slice is fitted from a third of its
+  // sectors (a mesh is closed: half).
+  SegmentSettings ss = s.segment;
+  ss.skin.min_filled = std::min(ss.skin.min_filled, ss.skin.bins / 3);
+  r.segmentation = namingInput(input, [&] { return segmentCloud(r.cloud, labels, frame, ss, cluster); });
   sayPieces(progress, labels, r.segmentation, "points");
   frame = namingInput(input, [&] { return chooseFrame(r.cloud, labels, s.frame); });
 }

@@ -81,19 +81,15 @@ TEST(CloudIoBadInput, UnlabelledScans) {
   const fs::path nan = ply("nan.ply", nan_scan);
   expectRefused(s, {"prepare", nan.string(), "-q", "-o", (s / "a").string()}, {nan.string(), "non-finite"});
   // A barrel seen from one side only (a half shell), misaligned with the
-  // axes: assets or one line naming the file, never a crash.
+  // axes: unfolded (half the grid has no surface).
   std::vector<std::array<double, 3>> half;
   for (double x = 0; x <= 20; x += 0.2)
     for (double a = 0; a <= M_PI; a += 0.1)
       half.push_back({0.8 * x + 0.6 * 2 * std::cos(a), 0.6 * x - 0.8 * 2 * std::cos(a), 2 * std::sin(a) + 5});
   const fs::path side = ply("side.ply", half);
   const CliResult r = runCli({"prepare", side.string(), "-q", "-o", (s / "b").string()}, s / "capture");
-  if (r.status != 0) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find(side.string()), std::string::npos) << r.err;
-  } else {
-    EXPECT_TRUE(fs::exists(s / "b" / "grid.json"));
-  }
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(s / "b" / "grid.json"));
   // Rules alone cannot label a scan: refused, naming the file.
   expectRefused(s, {"prepare", side.string(), "-q", "--segment", "rules", "-o", (s / "a").string()},
                 {side.string(), "label field"});

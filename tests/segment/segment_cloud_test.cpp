@@ -69,7 +69,7 @@ LabelledCloud syntheticScan(double spacing) {
     for (double z = 1.9; z <= 12; z += spacing) add({x, 0.0, z});
   for (double x = 25; x <= 28; x += spacing)  // fin: y from the skin up to 6 m
     for (double y = 1.9; y <= 6; y += spacing) add({x, y, 0.0});
-  for (const Eigen::Vector3d& s : {Eigen::Vector3d(5, 8, 0), Eigen::Vector3d(9, -7, 3), Eigen::Vector3d(20, 0, -9)}) add(s);
+  for (const Eigen::Vector3d& s : {Eigen::Vector3d(5, 8, 0.5), Eigen::Vector3d(9, -7, 3), Eigen::Vector3d(20, 0, -9)}) add(s);
   c.labels.assign(c.size(), label::kFuselage);
   return c;
 }
@@ -77,32 +77,51 @@ LabelledCloud syntheticScan(double spacing) {
 std::vector<LabelId> segmentLabels(LabelledCloud c) {
   LabelTable labels = LabelTable::paper();
   const CylFrame frame = chooseFrame(c, labels, FrameSettings{});
-  segmentCloud(c, labels, frame, SegmentSettings{}, kPcl);
+  SegmentSettings s;
+  s.skin.min_filled = s.skin.bins / 3;  // as prepare does for scans
+  segmentCloud(c, labels, frame, s, kPcl);
   return c.labels;
 }
-}  // namespace
 
-TEST(SegmentCloud, FindsWingFinAndStraysOfASyntheticScan) {
-  const LabelledCloud c = syntheticScan(0.1);
+// Every wing and fin point off the root labelled so, no skin point away
+// from the roots cut, the strays dropped.
+void expectWingFinAndStrays(const LabelledCloud& c, std::size_t min_wing, std::size_t min_fin, std::size_t strays_expected) {
   const std::vector<LabelId> l = segmentLabels(c);
-  std::size_t wing = 0, fin = 0, skin_wrong = 0;
+  std::size_t wing = 0, fin = 0, skin_wrong = 0, strays = 0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const Eigen::Vector3f& p = c.points[k];
     const double rho = std::hypot(p.y(), p.z());
     if (rho < 2.05) {
       skin_wrong += l[k] != label::kFuselage && !(p.x() >= 11.5 && p.x() <= 16.5) && !(p.x() >= 24.5 && p.x() <= 28.5);
-    } else if (rho > 2.5 && rho < 7 && p.y() > 2.5) {
+    } else if (rho > 2.5 && rho < 7 && p.y() > 2.5 && std::abs(p.z()) < 0.01) {
       fin += l[k] == label::kRearStabilizer;
       EXPECT_EQ(l[k], label::kRearStabilizer) << p.transpose();
-    } else if (rho > 2.5 && rho < 12 && std::abs(p.y()) < 0.01 && p.z() > 2.5) {
+    } else if (rho > 2.5 && rho < 12.01 && std::abs(p.y()) < 0.01 && p.z() > 2.5) {
       wing += l[k] == label::kWing;
       EXPECT_EQ(l[k], label::kWing) << p.transpose();
+    } else if (rho > 6.5 && std::abs(p.z()) > 0.01) {
+      EXPECT_EQ(l[k], label::kEmpty) << "a stray is dropped: " << p.transpose();
+      ++strays;
     }
   }
   EXPECT_EQ(skin_wrong, 0u);  // no skin away from the roots is cut
-  EXPECT_GT(wing, 1000u);
-  EXPECT_GT(fin, 300u);
-  for (std::size_t k = c.size() - 3; k < c.size(); ++k) EXPECT_EQ(l[k], label::kEmpty) << "a stray is dropped";
+  EXPECT_GT(wing, min_wing);
+  EXPECT_GT(fin, min_fin);
+  EXPECT_EQ(strays, strays_expected);
+}
+}  // namespace
+
+TEST(SegmentCloud, FindsWingFinAndStraysOfASyntheticScan) { expectWingFinAndStrays(syntheticScan(0.1), 1000, 300, 3); }
+
+// A scan of one side: the barrel's far half unseen (min_filled as prepare
+// sets it for scans).
+TEST(SegmentCloud, OneSideOnlyIsSegmentedToo) {
+  const LabelledCloud all = syntheticScan(0.1);
+  LabelledCloud side;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (all.points[k].z() > -0.3f) side.points.push_back(all.points[k]);
+  side.labels.assign(side.size(), label::kFuselage);
+  expectWingFinAndStrays(side, 1000, 300, 2);
 }
 
 TEST(SegmentCloud, LabelsMoveWithARigidMotion) {
@@ -118,16 +137,29 @@ TEST(SegmentCloud, LabelsMoveWithARigidMotion) {
 
 TEST(SegmentCloud, RefusesTooFewPointsAndWhatIsNoFuselage) {
   LabelTable labels = LabelTable::paper();
+  SegmentSettings scan;
+  scan.skin.min_filled = scan.skin.bins / 3;  // as prepare does for scans
   LabelledCloud ten;
   for (int k = 0; k < 10; ++k) ten.points.emplace_back(float(k), 0.0f, 0.0f);
   ten.labels.assign(10, label::kFuselage);
-  EXPECT_THROW(segmentCloud(ten, labels, CylFrame{}, SegmentSettings{}, kPcl), InputError);
+  EXPECT_THROW(segmentCloud(ten, labels, CylFrame{}, scan, kPcl), InputError);
   LabelledCloud plate;  // a wing alone: no closed section
   for (double x = 0; x < 10; x += 0.1)
     for (double z = 0; z < 10; z += 0.1) plate.points.emplace_back(float(x), 0.0f, float(z));
   plate.labels.assign(plate.size(), label::kFuselage);
-  EXPECT_THROW(segmentCloud(plate, labels, chooseFrame(plate, labels, FrameSettings{}), SegmentSettings{}, kPcl),
+  EXPECT_THROW(segmentCloud(plate, labels, chooseFrame(plate, labels, FrameSettings{}), scan, kPcl),
                InputError);
+  LabelledCloud ball;  // a sphere: closed sections, but no longer than wide
+  for (double u = 0.05; u < M_PI; u += 0.05)
+    for (double v = 0; v < 2 * M_PI; v += 0.05)
+      ball.points.emplace_back(float(3 * std::cos(u)), float(3 * std::sin(u) * std::cos(v)), float(3 * std::sin(u) * std::sin(v)));
+  ball.labels.assign(ball.size(), label::kFuselage);
+  try {
+    segmentCloud(ball, labels, chooseFrame(ball, labels, FrameSettings{}), scan, kPcl);
+    ADD_FAILURE() << "a sphere segmented";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("diameters long"), std::string::npos) << e.what();
+  }
 }
 
 // The "Done when": a cloud sampled from the example mesh with 2 mm
