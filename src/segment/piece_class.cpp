@@ -14,6 +14,9 @@ namespace {
 constexpr double kPlate = 0.35;
 // Pieces centred behind this fraction of the body length are the tail's.
 constexpr double kTailStart = 0.6;
+// A compact piece reaching this many skin tolerances out is an obstacle
+// even below bump_reach (isBump).
+constexpr double kSolidClearance = 2.0;
 // A fuselage is long: a closed body shorter than this many diameters (a
 // sphere, an engine pod alone) is refused rather than unfolded into nonsense.
 constexpr double kMinSlenderness = 2.0;
@@ -70,6 +73,11 @@ void ShapeSums::finish(Appendage& a) const {
     const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
     a.flatness = ev[1] > 0 ? std::sqrt(ev[0] / ev[1]) : 0;
   }
+}
+
+bool isBump(const Appendage& a, const SegmentReport& rep, const SegmentSettings& s) {
+  if (a.reach >= s.bump_reach * rep.barrel_radius) return false;
+  return a.flatness < kPlate || a.reach < kSolidClearance * rep.tolerance;
 }
 
 LabelId appendageLabel(LabelTable& labels) {

@@ -40,6 +40,13 @@ void requireFuselage(const SkinModel& skin, const std::string& remedy);
 // Fills the report's model figures and the tolerance as used.
 void begin(SegmentReport& rep, const SkinModel& skin, const SegmentSettings& s);
 
+// A piece that stays skin: reaching out less than bump_reach of the barrel
+// radius, and a sheet (flatness below the plate limit: a belly fairing, a
+// blister follows the skin) or hardly out of the tolerance. A compact
+// solid clear of the tolerance (a stowed refuelling boom, an antenna, a
+// probe) is an obstacle however short.
+bool isBump(const Appendage& a, const SegmentReport& rep, const SegmentSettings& s);
+
 // The "appendage" label, added to the table on first use.
 LabelId appendageLabel(LabelTable& labels);
 

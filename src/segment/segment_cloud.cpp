@@ -80,7 +80,7 @@ SegmentReport segmentCloud(LabelledCloud& cloud, LabelTable& labels, const CylFr
     sums.finish(p.info);
     p.info.triangles = p.points.size();
     p.info.part = "points";
-    if (p.info.reach >= s.bump_reach * rep.barrel_radius) kept.push_back(std::move(p));
+    if (!segment_detail::isBump(p.info, rep, s)) kept.push_back(std::move(p));
     else ++rep.bumps;  // stays skin
   }
   std::stable_sort(kept.begin(), kept.end(), [](const CloudPiece& a, const CloudPiece& b) { return a.info.area > b.info.area; });

@@ -153,7 +153,7 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   std::vector<Piece> pieces;
   for (Piece& p : connectedPieces(mesh, appendage, weld)) {
     describe(p, mesh, frame, dist);
-    if (p.info.reach >= s.bump_reach * rep.barrel_radius) pieces.push_back(std::move(p));
+    if (!segment_detail::isBump(p.info, rep, s)) pieces.push_back(std::move(p));
     else ++rep.bumps;
   }
   std::stable_sort(pieces.begin(), pieces.end(),

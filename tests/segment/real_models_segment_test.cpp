@@ -65,11 +65,13 @@ void namedPartsCase(const Named& n, double min_iou) {
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// Not yet the 0.85 (0.62 on this coarse grid, 0.49 at the paper's): in geometry mode the
-// refuelling pods on the tail cone lie within the skin tolerance of the
-// last slices and are read as skin, and the wing roots' outline differs.
-// Held here so that it does not get worse; docs/segmentation.md says more.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.45); }
+// Not yet the 0.85: 0.62 on this coarse grid, 0.61 at the paper's
+// (0.49 before a compact piece short of bump_reach, the stowed refuelling
+// boom, became an obstacle instead of skin). What is left is the outline of
+// thin footprints, a cell either way, and on this grid the rules' boom
+// footprint: with attach_tol 0.72 m the boom, lying along the narrow tail
+// cone, is "within" the skin all round it. Held so that it does not get worse.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.58); }
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 

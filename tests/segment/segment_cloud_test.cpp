@@ -211,7 +211,7 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   ASSERT_TRUE(scan.segmentation.changed);
   const double iou = test::attachedIoU(truth.assets.grid, scan.assets.grid, move);
   std::printf("example scan (2 mm noise, moved): attached-obstacle IoU vs the labelled mesh %.3f\n", iou);
-  // Measured 0.63 here, 0.78 at the full size: short of the 0.85,
+  // Measured 0.62 here, 0.78 at the full size: short of the 0.85,
   // because the mesh's footprints include the wing where it runs hidden
   // under the belly fairing within attach_tol (0.72 m on this grid), which
   // no scan of the outside can see (docs/segmentation.md). Held so that it

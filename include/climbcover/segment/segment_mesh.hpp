@@ -44,9 +44,11 @@ struct SegmentSettings {
   // pieces reaches this far out (relative to the barrel radius), so that
   // a fuselage part with a small bulge is left as the rules labelled it.
   double significant_reach = 0.5;
-  // Pieces reaching out less than this (relative to the barrel radius) are
-  // bumps of the skin, not obstacles: a belly fairing, a blister. They stay
-  // skin (R follows them; the guard's 1 m limit is far above them).
+  // Sheet-like pieces reaching out less than this (relative to the barrel
+  // radius) are bumps of the skin, not obstacles: a belly fairing, a
+  // blister. They stay skin (R follows them; the guard's 1 m limit is far
+  // above them). A compact solid as short (a stowed boom, an antenna) is an
+  // obstacle when clear of twice the tolerance (piece_class.cpp).
   double bump_reach = 0.25;
   SkinModelSettings skin;
 };
