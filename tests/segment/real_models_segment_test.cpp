@@ -13,13 +13,7 @@
 #include "climbcover/prepare/prepare.hpp"
 #include "footprint_iou.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CLIMBCOVER_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CLIMBCOVER_SANITIZED 1
-#endif
-#endif
+#include "../support/sanitized.hpp"
 
 using namespace climbcover;
 namespace fs = std::filesystem;

@@ -19,13 +19,7 @@
 #include "footprint_iou.hpp"
 #include "../prepare/test_meshes.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CLIMBCOVER_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CLIMBCOVER_SANITIZED 1
-#endif
-#endif
+#include "../support/sanitized.hpp"
 
 using namespace climbcover;
 namespace fs = std::filesystem;
