@@ -22,11 +22,13 @@
 #include <vector>
 
 #include "climbcover/cloud/cloud_io.hpp"
+#include "climbcover/cloud/clusters.hpp"
 #include "climbcover/cloud/normals.hpp"
 #include "climbcover/mesh/densify.hpp"
 #include "climbcover/mesh/mesh_import.hpp"
 #include "climbcover/mesh/rules.hpp"
 #include "climbcover/prepare/prepare.hpp"
+#include "climbcover/segment/segment_cloud.hpp"
 
 namespace fs = std::filesystem;
 using namespace climbcover;
@@ -132,6 +134,29 @@ void pcaNormalsBench(benchmark::State& state, Size* s) {
   setCells(state, *s);
 }
 
+// What prepare adds for a scan without labels (segment_cloud.hpp): the
+// skin model, the hysteresis and PCL's Euclidean clustering, on the dense
+// cloud with its labels taken away (the frame fitted to all of it).
+void scanSegmentBench(benchmark::State& state, Size* s) {
+  DenseMesh& d = dense(*s);
+  LabelledCloud scan;
+  scan.points = d.cloud.points;
+  scan.labels.assign(scan.size(), label::kFuselage);
+  LabelTable labels = d.labels;
+  const CylFrame frame = chooseFrame(scan, labels, s->settings.frame);
+  SegmentSettings ss = s->settings.segment;
+  ss.skin.min_filled = ss.skin.bins / 3;  // as prepare sets it for scans
+  const Clusterer cluster = [](const std::vector<Eigen::Vector3f>& p, double tol, std::size_t min_points) {
+    return euclideanClusters(p, ClusterSettings{tol, min_points});
+  };
+  for (auto _ : state) {
+    LabelledCloud c = scan;
+    SegmentReport r = segmentCloud(c, labels, frame, ss, cluster);
+    benchmark::DoNotOptimize(r.pieces.data());
+  }
+  setCells(state, *s);
+}
+
 void unfoldBench(benchmark::State& state, Size* s) {
   DenseMesh& d = dense(*s);
   for (auto _ : state) {
@@ -214,6 +239,11 @@ int main(int argc, char** argv) {
       // the cloud-input path is measured there only, three times.
       if (p->factor == 1) {
         benchmark::RegisterBenchmark(("normals_pca/" + p->name).c_str(), pcaNormalsBench, p)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->MinTime(0.01)
+            ->Repetitions(quick ? 1 : 3);
+        benchmark::RegisterBenchmark(("scan_segment/" + p->name).c_str(), scanSegmentBench, p)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime()
             ->MinTime(0.01)
