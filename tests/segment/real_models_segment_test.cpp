@@ -11,14 +11,9 @@
 #include <filesystem>
 
 #include "climbcover/prepare/prepare.hpp"
+#include "footprint_iou.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CLIMBCOVER_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CLIMBCOVER_SANITIZED 1
-#endif
-#endif
+#include "../support/sanitized.hpp"
 
 using namespace climbcover;
 namespace fs = std::filesystem;
@@ -35,41 +30,6 @@ PrepareSettings settings(SegmentMode mode, const fs::path& rules = {}) {
     s.unfold.dz = 0.72;
   }
   return s;
-}
-
-bool attachedObstacle(const GridAssets& g, LabelId l) {
-  const LabelInfo* info = g.labels.find(l);
-  return info && info->attached;
-}
-
-// Intersection over union of the cells that attached parts' footprints
-// cover. The two grids may differ in frame and extent (the body's points
-// differ), so each cell of `a` is compared with the cell of `b` that holds
-// the same place on the aircraft, and the union counts both grids' cells.
-double attachedIoU(const GridAssets& a, const GridAssets& b) {
-  auto partner = [](const GridAssets& from, const GridAssets& to, std::size_t c) -> long {
-    const CellIndex ij = from.geometry.cell(c);
-    // The cell's surface point (its R; the two frames' axes differ slightly).
-    const double rho = std::isfinite(from.radius[c]) ? double(from.radius[c]) : 1.0;
-    const Eigen::Vector3d p = from.frame.toCartesian(rho, from.geometry.theta(ij.i), from.geometry.axial(ij.j));
-    const Cylindrical q = to.frame.toCylindrical(p);
-    const int j = to.geometry.colOf(q.axial);
-    if (j < 0 || j >= to.geometry.j_max) return -1;
-    return long(to.geometry.index(to.geometry.rowOf(q.theta), j));
-  };
-  std::size_t inter = 0, only_a = 0, only_b = 0;
-  for (std::size_t c = 0; c < a.label.size(); ++c) {
-    if (!attachedObstacle(a, a.label[c])) continue;
-    const long d = partner(a, b, c);
-    (d >= 0 && attachedObstacle(b, b.label[std::size_t(d)]) ? inter : only_a)++;
-  }
-  for (std::size_t c = 0; c < b.label.size(); ++c) {
-    if (!attachedObstacle(b, b.label[c])) continue;
-    const long d = partner(b, a, c);
-    if (!(d >= 0 && attachedObstacle(a, a.label[std::size_t(d)]))) ++only_b;
-  }
-  const std::size_t uni = inter + only_a + only_b;
-  return uni ? double(inter) / double(uni) : 1.0;
 }
 
 void expectSameGrid(const GridAssets& a, const GridAssets& b) {
@@ -92,18 +52,20 @@ void namedPartsCase(const Named& n, double min_iou) {
   expectSameGrid(rules.assets.grid, autos.assets.grid);  // auto changes nothing where parts are separate
   const PrepareResult geo = prepare(n.mesh, settings(SegmentMode::kGeometry, n.rules));
   EXPECT_TRUE(geo.segmentation.changed);
-  const double iou = attachedIoU(rules.assets.grid, geo.assets.grid);
+  const double iou = test::attachedIoU(rules.assets.grid, geo.assets.grid);
   EXPECT_GE(iou, min_iou);
   std::printf("%s: attached-obstacle IoU geometry vs rules %.3f\n", n.mesh.filename().c_str(), iou);
 }
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// Not yet the 0.85 (0.62 on this coarse grid, 0.49 at the paper's): in geometry mode the
-// refuelling pods on the tail cone lie within the skin tolerance of the
-// last slices and are read as skin, and the wing roots' outline differs.
-// Held here so that it does not get worse; docs/segmentation.md says more.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.45); }
+// Not yet the 0.85: 0.62 on this coarse grid, 0.61 at the paper's
+// (0.49 before a compact piece short of bump_reach, the stowed refuelling
+// boom, became an obstacle instead of skin). What is left is the outline of
+// thin footprints, a cell either way, and on this grid the rules' boom
+// footprint: with attach_tol 0.72 m the boom, lying along the narrow tail
+// cone, is "within" the skin all round it. Held so that it does not get worse.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.58); }
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 
