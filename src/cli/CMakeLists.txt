@@ -1,20 +1,23 @@
 # The thin CLI. One file per subcommand.
+# `info` and `labels` are linked by test_io too: compiled once for both
+# (each such file costs a minute of CPU under the sanitizers).
+add_library(climbcover_cli_io OBJECT info_cmd.cpp labels_cmd.cpp)
+target_link_libraries(climbcover_cli_io PUBLIC climbcover_io climbcover_segment CLI11::CLI11)
+target_include_directories(climbcover_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(climbcover
   main.cpp
   options.cpp
   inspect_cmd.cpp
   prepare_cmd.cpp
-  info_cmd.cpp
   plan_cmd.cpp
   demo_cmd.cpp
-  labels_cmd.cpp
   track_cmd.cpp
   known_leaks.cpp
   render_cmd.cpp
   coverage_cmd.cpp
   export_cmd.cpp
 )
-target_link_libraries(climbcover PRIVATE climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
+target_link_libraries(climbcover PRIVATE climbcover_cli_io climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
 target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
 target_link_libraries(climbcover PRIVATE climbcover_coverage climbcover_mesh)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

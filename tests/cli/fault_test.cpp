@@ -11,6 +11,7 @@
 #include <chrono>
 #include <thread>
 
+#include "../support/sanitized.hpp"
 #include "bad_input.hpp"
 
 namespace fs = std::filesystem;
@@ -22,6 +23,16 @@ std::vector<std::string> prepareArgs(const fs::path& out, const std::string& dz 
   return {"prepare", exampleDir() + "aircraft.obj", "--rules", exampleDir() + "rules.yaml", "--dz", dz, "-q",
           "-o", out.string()};
 }
+
+// The grid of the kill tests, which run a command about 22 times: the
+// paper's at full speed; twice as coarse under the sanitizers, where the
+// writes they interrupt are the same code, only fewer cells (about 600 s
+// of a CI run at the paper's grid).
+#ifdef CLIMBCOVER_SANITIZED
+const std::string kKillDz = "0.48", kKillOldDz = "0.6";
+#else
+const std::string kKillDz = "0.24", kKillOldDz = "0.3";
+#endif
 
 // Files in the first temporary sibling of `name`, or -1 when there is none.
 int tempFiles(const fs::path& dir, const std::string& name) {
@@ -206,13 +217,13 @@ TEST(Fault, FileSizeLimitActsLikeAFullDisk) {
 TEST(Fault, SigkillWhileWritingAssetsKeepsTheOldAssets) {
   Scratch s;
   const fs::path out = s / "out";  // holds only the output and its siblings
-  const auto args = prepareArgs(out / "assets");
+  const auto args = prepareArgs(out / "assets", kKillDz);
   ASSERT_EQ(runCli(args, s / "c").status, 0);
   const Snapshot after = snapshot(out / "assets");
-  ASSERT_EQ(runCli(prepareArgs(out / "assets", "0.3"), s / "c").status, 0);
+  ASSERT_EQ(runCli(prepareArgs(out / "assets", kKillOldDz), s / "c").status, 0);
   const Snapshot before = snapshot(out / "assets");
   const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(runCli(prepareArgs(s / "timing"), s / "c").status, 0);
+  ASSERT_EQ(runCli(prepareArgs(s / "timing", kKillDz), s / "c").status, 0);
   const auto full = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
   fs::remove_all(s / "timing");
   killDuringWrites(s, args, out, "assets", before, after, full);
@@ -220,7 +231,7 @@ TEST(Fault, SigkillWhileWritingAssetsKeepsTheOldAssets) {
 
 TEST(Fault, SigkillWhileWritingAPlanKeepsTheOldPlan) {
   Scratch s;
-  ASSERT_EQ(runCli(prepareArgs(s / "assets"), s / "c").status, 0);
+  ASSERT_EQ(runCli(prepareArgs(s / "assets", kKillDz), s / "c").status, 0);
   const fs::path out = s / "out";
   const std::vector<std::string> args{"plan", (s / "assets").string(), "-q", "-o", (out / "plan").string()};
   ASSERT_EQ(runCli(args, s / "c").status, 0);
