@@ -62,7 +62,8 @@ void MultiTargetSearch::setTargets(const std::vector<CellIndex>& cells, const st
   }
 }
 
-void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out) {
+void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out,
+                               bool reverse) {
   if (!geometry_.inside(source.i, source.j) || state_[padded(source)].target == kBlocked)
     throw std::invalid_argument("MultiTargetSearch: the source must be a free cell");
   out.cost.assign(groups_.size(), std::numeric_limits<double>::infinity());
@@ -107,7 +108,8 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
       CellState& c = state_[nb];
       if (c.target == kBlocked) continue;
       const int nr = n.row + kDi[k];
-      const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];
+      // Forwards the step n -> nb enters nb; backwards it is nb -> n, into n.
+      const double gn = n.g + weight_[std::size_t(reverse ? n.row : nr)] * kLen[k];
       if (c.stamp == gen && gn >= c.g) continue;
       c.g = gn;
       c.stamp = gen;

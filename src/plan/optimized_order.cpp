@@ -36,6 +36,21 @@ constexpr double kGuess = 1.3;
 
 double euclid(CellIndex a, CellIndex b) { return std::hypot(double(a.i - b.i), double(a.j - b.j)); }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// All-pairs shortest chains in place over an n x n matrix (kInf: no edge).
+void closeOver(std::vector<double>& d, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* dk = &d[k * n];
+    for (std::size_t a = 0; a < n; ++a) {
+      const double dak = d[a * n + k];
+      if (dak == kInf || a == k) continue;
+      double* da = &d[a * n];
+      for (std::size_t b = 0; b < n; ++b) da[b] = std::min(da[b], dak + dk[b]);
+    }
+  }
+}
+
 }  // namespace
 
 OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
@@ -110,6 +125,7 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
   MultiTargetSearch search(grids.geometry, grids.free);
   search.setTargets(m.cells, portal_cluster);
   MultiTargetSearch::Result r;
+  std::vector<double> radius(p.portals, 0.0);
   for (std::size_t a = 0; a < p.portals; ++a) {
     search.search(m.cells[a], portal_cluster[a], settings.neighbours, r);
     ++m.stats.searches;
@@ -118,14 +134,39 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
       const bool known = r.cost[b] != std::numeric_limits<double>::infinity();
       const double bound = std::max(r.radius, euclid(m.cells[a], m.cells[b]));
       m.bound[a * p.portals + b] = known ? r.cost[b] : bound;
-      // For the solver, a guess rather than the bound: an optimistic cost
-      // draws every tour to the pairs it does not know, and each one costs
-      // a round of A* and solving. Long connections cost about 1.3 times
-      // their Euclidean length (w between 1 and 2, detours).
-      p.cost[a * p.portals + b] = known ? r.cost[b] : std::max(r.radius, kGuess * euclid(m.cells[a], m.cells[b]));
+      p.cost[a * p.portals + b] = known ? r.cost[b] : kInf;
       m.exact[a * p.portals + b] = known ? 1 : 0;
     }
+    radius[a] = r.radius;
   }
+  // The same backwards: the connections into each corner from its nearest
+  // clusters. Forwards only, a cluster that is no one's nearest has no known
+  // way in, and every tour pays a round of A* and solving for its guess.
+  for (std::size_t b = 0; b < p.portals; ++b) {
+    search.search(m.cells[b], portal_cluster[b], settings.neighbours, r, true);
+    ++m.stats.searches;
+    m.stats.expanded += r.expanded;
+    for (std::size_t a = 0; a < p.portals; ++a) {
+      if (r.cost[a] == kInf || m.exact[a * p.portals + b]) continue;
+      p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[a];
+      m.exact[a * p.portals + b] = 1;
+    }
+    for (std::size_t a = 0; a < p.portals; ++a)
+      if (!m.exact[a * p.portals + b]) m.bound[a * p.portals + b] = std::max(m.bound[a * p.portals + b], r.radius);
+  }
+  // The unknown pairs, for the solver: the cheapest chain of known
+  // connections through other corners (Floyd-Warshall over the portals), the
+  // cost of a real path, so never below the exact cost, and consistent with
+  // the known ones (an optimistic guess drew every tour to the pairs it did
+  // not know, each one a round of A* and solving). A pair the chains do not
+  // join falls back on a guess: long connections cost about 1.3 times their
+  // Euclidean length (w between 1 and 2, detours).
+  closeOver(p.cost, p.portals);
+  for (std::size_t a = 0; a < p.portals; ++a)
+    for (std::size_t b = 0; b < p.portals; ++b) {
+      double& c = p.cost[a * p.portals + b];
+      if (c == kInf) c = std::max(radius[a], kGuess * euclid(m.cells[a], m.cells[b]));
+    }
   if (start) {
     search.search(*start, -1, 0, r);
     ++m.stats.searches;
@@ -161,9 +202,13 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   for (;;) {
     TourSettings ts = settings.tour;
     if (out.stats.rounds > 0) ts.restarts = 0;  // improve the last tour, now with exact costs where it needed them
-    ts.max_iterations = settings.tour.max_iterations > out.stats.iterations
-                            ? settings.tour.max_iterations - out.stats.iterations
-                            : 0;
+    // Half of what is left per round: a round that spent everything left
+    // none to re-solve once the guessed pairs it used are exact.
+    const std::size_t left = settings.tour.max_iterations > out.stats.iterations
+                                 ? settings.tour.max_iterations - out.stats.iterations
+                                 : 0;
+    ts.max_iterations = std::min(left, std::max<std::size_t>(left / 2, 2000));
+    if (out.stats.rounds > 0) ts.kicks = std::min<std::size_t>(ts.kicks, 10);
     tour = solveTour(p, seed, ts, &report);
     ++out.stats.rounds;
     out.stats.iterations += report.iterations;

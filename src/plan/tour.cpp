@@ -81,27 +81,57 @@ class Search {
   }
 
   // 2-opt: t[i..j] reversed, each cluster run backwards. First improvement.
+  // Prefix sums of the links and internal costs, forwards and with every
+  // cluster reversed, make each candidate O(1) (a direct sum was O(j - i),
+  // most of the solver's time on 30 clusters); rebuilt after each move.
   bool twoOpt(std::vector<Visit>& t) {
     const std::size_t n = t.size();
     bool improved = false;
+    prefixes(t);
     for (std::size_t i = 0; i + 1 < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         if (spent()) return improved;
         ++report_.iterations;
-        std::vector<Visit>& b = scratch_;
-        b.assign(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(j) + 1);
-        if (!runBackwards(b)) continue;
+        if (bad_[j + 1] != bad_[i]) continue;  // a cluster in the stretch cannot run backwards
         const Visit* before = i ? &t[i - 1] : nullptr;
         const Visit* after = j + 1 < n ? &t[j + 1] : nullptr;
-        double old_cost = link(before, &t[i]) + link(&t[j], after), new_cost = link(before, &b.front()) + link(&b.back(), after);
-        for (std::size_t k = i; k <= j; ++k) old_cost += internal(t[k]) + (k < j ? link(&t[k], &t[k + 1]) : 0.0);
-        for (std::size_t k = 0; k < b.size(); ++k) new_cost += internal(b[k]) + (k + 1 < b.size() ? link(&b[k], &b[k + 1]) : 0.0);
+        const double old_cost = link(before, &t[i]) + link(&t[j], after) + (fwd_link_[j] - fwd_link_[i]) +
+                                (fwd_internal_[j + 1] - fwd_internal_[i]);
+        const double new_cost = link(before, &back_[j]) + link(&back_[i], after) + (back_link_[j] - back_link_[i]) +
+                                (back_internal_[j + 1] - back_internal_[i]);
         if (new_cost < old_cost - 1e-9 * (1.0 + std::fabs(old_cost))) {
-          std::copy(b.begin(), b.end(), t.begin() + std::ptrdiff_t(i));
+          std::reverse(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(j) + 1);
+          for (std::size_t k = i; k <= j; ++k) t[k].o = rev(t[k]);
           improved = true;  // and scan on from here: restarting at i = 0 costs O(n^2) per move
+          prefixes(t);
         }
       }
     return improved;
+  }
+
+  // fwd_link_[k]: links t[0] -> ... -> t[k]; back_link_[k]: the same stretch
+  // run backwards (t[x+1] reversed -> t[x] reversed); *_internal_[k]: the
+  // internal costs of t[0..k); bad_[k]: clusters of t[0..k) with no reverse.
+  void prefixes(const std::vector<Visit>& t) {
+    const std::size_t n = t.size();
+    back_.resize(n);
+    fwd_link_.assign(n + 1, 0.0);
+    back_link_.assign(n + 1, 0.0);
+    fwd_internal_.assign(n + 1, 0.0);
+    back_internal_.assign(n + 1, 0.0);
+    bad_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      back_[k] = {t[k].c, rev(t[k])};
+      const bool ok = back_[k].o >= 0;
+      if (!ok) back_[k].o = t[k].o;
+      bad_[k + 1] = bad_[k] + (ok ? 0 : 1);
+      fwd_internal_[k + 1] = fwd_internal_[k] + internal(t[k]);
+      back_internal_[k + 1] = back_internal_[k] + internal(back_[k]);
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      fwd_link_[k] = fwd_link_[k - 1] + link(&t[k - 1], &t[k]);
+      back_link_[k] = back_link_[k - 1] + link(&back_[k], &back_[k - 1]);
+    }
   }
 
   // Or-opt: t[i..i+len) moved to another place, forwards or backwards.
@@ -123,7 +153,8 @@ class Search {
     // a direction flip at once); a longer block forwards and backwards.
     const int variants = len == 1 ? 4 : 2;
     for (int dir = 0; dir < variants; ++dir) {
-      std::vector<Visit> b(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(i + len));
+      std::vector<Visit>& b = scratch_;
+      b.assign(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(i + len));
       double inside_old = 0, inside_new = 0;
       for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_old += link(&b[k], &b[k + 1]);
       for (const Visit& v : b) inside_old += internal(v);
@@ -238,7 +269,9 @@ class Search {
   const TourSettings& settings_;
   TourReport& report_;
   std::vector<std::array<int, 4>> rev_;
-  std::vector<Visit> scratch_;
+  std::vector<Visit> scratch_, back_;
+  std::vector<double> fwd_link_, back_link_, fwd_internal_, back_internal_;
+  std::vector<std::uint32_t> bad_;
 };
 
 }  // namespace

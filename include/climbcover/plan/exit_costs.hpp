@@ -48,7 +48,9 @@ class MultiTargetSearch {
   };
   // From the free cell `source`, until every target is settled or
   // `groups_wanted` groups other than `own_group` have a settled target (0 = no limit).
-  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out);
+  // reverse: the costs of the connections from each target to `source`
+  // instead (a step into a cell costs that cell's weight, so the two differ).
+  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out, bool reverse = false);
 
  private:
   struct Node {

@@ -10,10 +10,13 @@
 // so the exit corner follows from the parity of the number of runs. An
 // option's internal cost is the weighted A* cost of the connections inside
 // the sweep. The corners are the portals of tour.hpp; the portal x portal
-// matrix comes from one truncated multi-target Dijkstra per corner
-// (exit_costs.hpp), exact for each corner's `neighbours` nearest clusters;
-// every other pair holds a lower bound (the search's radius, or the
-// Euclidean index distance), and each such pair that a tour uses is then
+// matrix comes from two truncated multi-target Dijkstras per corner
+// (exit_costs.hpp), one forwards and one backwards, exact for each corner's
+// `neighbours` nearest clusters both ways; every other pair costs, for the
+// solver, the cheapest chain of known connections through other corners (a
+// real path, so never below the exact cost; a guess where no chain joins
+// them), and holds a lower bound for the bound (the searches' radius, or
+// the Euclidean index distance). Each such pair that a tour uses is then
 // planned exactly by A* and the tour solved again from there, until the tour
 // uses exact costs only. With --start the start cell is one more source,
 // searched in full.
@@ -35,10 +38,11 @@
 namespace climbcover {
 
 struct OrderSettings {
-  // Each search stops once it has reached this many other clusters: on the
-  // example, 3 gives the shortest tours for the least work (5 and 8 settle
-  // 2.5 and 4.5 times the cells for tours no shorter, docs/ordering.md).
-  std::size_t neighbours = 3;
+  // Each search (forwards from a corner, and backwards into it) stops once
+  // it has reached this many other clusters; the other pairs are chains of
+  // known connections (docs/ordering.md). 1 settles 2.5 times fewer cells
+  // than 3 on the example (22 times on the A330-MRTT) for tours as short.
+  std::size_t neighbours = 1;
   std::size_t max_rounds = 16;  // solve / plan the unknown pairs it used / solve again
   TourSettings tour;
 };

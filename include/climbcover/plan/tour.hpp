@@ -55,7 +55,7 @@ struct Tour {
 };
 
 struct TourSettings {
-  std::size_t max_iterations = 400'000;  // candidate moves, over all restarts and kicks
+  std::size_t max_iterations = 100'000;  // candidate moves, over all restarts and kicks
   std::size_t restarts = 2;                // nearest-neighbour constructions besides the seed
   std::size_t kicks = 50;                  // double-bridge perturbations of the best tour
 };
