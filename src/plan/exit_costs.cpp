@@ -119,4 +119,66 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
   if (targets_left == 0) out.complete = true;
 }
 
+template <class Settle>
+std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& label, Settle&& settle) {
+  if (++generation_ == 0) {
+    for (CellState& c : state_) c.stamp = 0;
+    generation_ = 1;
+  }
+  const std::uint32_t gen = generation_;
+  label.assign(state_.size(), -1);
+  OpenList& open = *open_;
+  open.reset(0.0);
+  for (std::size_t k = 0; k < state_.size(); ++k) {
+    const std::int32_t t = state_[k].target;
+    if (t < 0) continue;
+    state_[k].g = 0;
+    state_[k].stamp = gen;
+    label[k] = t;
+    open.push({0.0, 0.0, std::uint32_t(k), std::int32_t(k / width_)});
+  }
+  std::size_t expanded = 0;
+  Node n{};
+  while (open.pop(n)) {
+    if (n.g > state_[n.idx].g) continue;  // stale
+    ++expanded;
+    settle(n, label[n.idx]);
+    for (int k = 0; k < 8; ++k) {
+      const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
+      CellState& c = state_[nb];
+      if (c.target == kBlocked) continue;
+      const int nr = n.row + kDi[k];
+      const double gn = n.g + weight_[std::size_t(reverse ? n.row : nr)] * kLen[k];
+      if (c.stamp == gen && gn >= c.g) continue;
+      c.g = gn;
+      c.stamp = gen;
+      label[nb] = label[n.idx];
+      open.push({gn, gn, nb, nr});
+    }
+  }
+  return expanded;
+}
+
+std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
+  const std::size_t t = groups_.size();
+  pairs.assign(t * t, std::numeric_limits<double>::infinity());
+  forward_g_.assign(state_.size(), 0.0);
+  std::size_t expanded = fromAll(false, forward_of_, [&](const Node& n, std::int32_t) { forward_g_[n.idx] = n.g; });
+  std::vector<std::int32_t> backward_of;
+  expanded += fromAll(true, backward_of, [&](const Node& y, std::int32_t b) {
+    // y's cost to b is final; every step x -> y into it closes a path.
+    for (int k = 0; k < 8; ++k) {
+      const std::uint32_t x = std::uint32_t(std::ptrdiff_t(y.idx) - offset_[k]);  // x + offset_[k] == y
+      const std::int32_t a = forward_of_[x];
+      if (a < 0 || a == b || state_[x].target == kBlocked) continue;
+      const double c = forward_g_[x] + weight_[std::size_t(y.row)] * kLen[k] + y.g;
+      double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
+      if (c < slot) slot = c;
+    }
+  });
+  std::vector<double>().swap(forward_g_);
+  std::vector<std::int32_t>().swap(forward_of_);
+  return expanded;
+}
+
 }  // namespace climbcover

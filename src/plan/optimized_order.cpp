@@ -32,9 +32,8 @@ void sweep(const std::vector<int>& runs, int o, std::vector<int>& order, std::ve
 CellIndex beginOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_last, s.j} : CellIndex{s.i_first, s.j}; }
 CellIndex endOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_first, s.j} : CellIndex{s.i_last, s.j}; }
 
-constexpr double kGuess = 1.3;
+constexpr double kGuess = 4.0;  // times the bound, for a pair no path joined (none does in one region)
 
-double euclid(CellIndex a, CellIndex b) { return std::hypot(double(a.i - b.i), double(a.j - b.j)); }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -49,6 +48,28 @@ void closeOver(std::vector<double>& d, std::size_t n) {
       for (std::size_t b = 0; b < n; ++b) da[b] = std::min(da[b], dak + dk[b]);
     }
   }
+}
+
+constexpr std::uint8_t kChain = 2;  // OrderModel::exact: the cost of a chain of known connections
+
+// A* for every pair `tour` uses whose cost is a guess (and, with `chains`,
+// a chain); returns how many.
+std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, ConnectionPlanner& astar, bool chains) {
+  std::vector<CellIndex> between;
+  std::size_t fixed = 0;
+  for (std::size_t k = 1; k < tour.order.size(); ++k) {
+    const int a = p.clusters[std::size_t(tour.order[k - 1])][std::size_t(tour.option[k - 1])].exit;
+    const int b = p.clusters[std::size_t(tour.order[k])][std::size_t(tour.option[k])].entry;
+    const std::size_t ab = std::size_t(a) * p.portals + std::size_t(b);
+    if (m.exact[ab] == 1 || (m.exact[ab] == kChain && !chains)) continue;
+    double cost = 0;
+    if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
+      throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+    p.cost[ab] = m.bound[ab] = cost;
+    m.exact[ab] = 1;
+    ++fixed;
+  }
+  return fixed;
 }
 
 }  // namespace
@@ -118,55 +139,52 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
     }
   }
 
-  // The matrix: one truncated multi-target search per portal.
-  p.cost.assign(p.portals * p.portals, 0.0);
-  m.exact.assign(p.portals * p.portals, 0);
-  m.bound.assign(p.portals * p.portals, 0.0);
+  // The matrix. For the tests' oracle, one full search per corner: every
+  // pair exact. Otherwise two searches in all (joinNeighbours): neighbouring
+  // corners joined by real paths, every other pair, for the solver, the
+  // cheapest chain of those through other corners (Floyd-Warshall), so never
+  // below the exact cost and consistent with the rest. The bound matrix
+  // holds a lower bound per pair: the exact cost where known, else the A*'s
+  // admissible row bound (every row between entered once at its weight).
+  const std::size_t pp = p.portals * p.portals;
+  p.cost.assign(pp, kInf);
+  m.exact.assign(pp, 0);
+  m.bound.assign(pp, 0.0);
   MultiTargetSearch search(grids.geometry, grids.free);
   search.setTargets(m.cells, portal_cluster);
   MultiTargetSearch::Result r;
-  std::vector<double> radius(p.portals, 0.0);
-  for (std::size_t a = 0; a < p.portals; ++a) {
-    search.search(m.cells[a], portal_cluster[a], settings.neighbours, r);
-    ++m.stats.searches;
-    m.stats.expanded += r.expanded;
-    for (std::size_t b = 0; b < p.portals; ++b) {
-      const bool known = r.cost[b] != std::numeric_limits<double>::infinity();
-      const double bound = std::max(r.radius, euclid(m.cells[a], m.cells[b]));
-      m.bound[a * p.portals + b] = known ? r.cost[b] : bound;
-      p.cost[a * p.portals + b] = known ? r.cost[b] : kInf;
-      m.exact[a * p.portals + b] = known ? 1 : 0;
-    }
-    radius[a] = r.radius;
-  }
-  // The same backwards: the connections into each corner from its nearest
-  // clusters. Forwards only, a cluster that is no one's nearest has no known
-  // way in, and every tour pays a round of A* and solving for its guess.
-  for (std::size_t b = 0; b < p.portals; ++b) {
-    search.search(m.cells[b], portal_cluster[b], settings.neighbours, r, true);
-    ++m.stats.searches;
-    m.stats.expanded += r.expanded;
+  if (settings.exact_matrix) {
     for (std::size_t a = 0; a < p.portals; ++a) {
-      if (r.cost[a] == kInf || m.exact[a * p.portals + b]) continue;
-      p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[a];
-      m.exact[a * p.portals + b] = 1;
+      search.search(m.cells[a], portal_cluster[a], 0, r);
+      ++m.stats.searches;
+      m.stats.expanded += r.expanded;
+      for (std::size_t b = 0; b < p.portals; ++b) {
+        if (r.cost[b] == kInf) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+        p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[b];
+        m.exact[a * p.portals + b] = 1;
+      }
     }
+  } else {
+    m.stats.expanded += search.joinNeighbours(p.cost);
+    m.stats.searches += 2;
+    for (std::size_t a = 0; a < p.portals; ++a) p.cost[a * p.portals + a] = 0;
+    closeOver(p.cost, p.portals);
+    std::vector<double> prefix(std::size_t(grids.geometry.i_max) + 1, 0.0);
+    for (int i = 0; i < grids.geometry.i_max; ++i)
+      prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + 1.0 + std::fabs(std::cos(grids.geometry.theta(i)));
     for (std::size_t a = 0; a < p.portals; ++a)
-      if (!m.exact[a * p.portals + b]) m.bound[a * p.portals + b] = std::max(m.bound[a * p.portals + b], r.radius);
+      for (std::size_t b = 0; b < p.portals; ++b) {
+        const CellIndex x = m.cells[a], y = m.cells[b];
+        const double rows = x.i < y.i ? prefix[std::size_t(y.i) + 1] - prefix[std::size_t(x.i) + 1]
+                                      : prefix[std::size_t(x.i)] - prefix[std::size_t(y.i)];
+        const double di = std::abs(x.i - y.i), dj = std::abs(x.j - y.j);
+        m.bound[a * p.portals + b] = a == b ? 0.0 : rows + dj - (2.0 - M_SQRT2) * std::min(di, dj);
+        double& c = p.cost[a * p.portals + b];
+        if (c == kInf)  // joined by nothing: cannot happen within one region; keep the solver finite
+          c = kGuess * (m.bound[a * p.portals + b] + 1.0);
+        m.exact[a * p.portals + b] = a == b ? 1 : kChain;
+      }
   }
-  // The unknown pairs, for the solver: the cheapest chain of known
-  // connections through other corners (Floyd-Warshall over the portals), the
-  // cost of a real path, so never below the exact cost, and consistent with
-  // the known ones (an optimistic guess drew every tour to the pairs it did
-  // not know, each one a round of A* and solving). A pair the chains do not
-  // join falls back on a guess: long connections cost about 1.3 times their
-  // Euclidean length (w between 1 and 2, detours).
-  closeOver(p.cost, p.portals);
-  for (std::size_t a = 0; a < p.portals; ++a)
-    for (std::size_t b = 0; b < p.portals; ++b) {
-      double& c = p.cost[a * p.portals + b];
-      if (c == kInf) c = std::max(radius[a], kGuess * euclid(m.cells[a], m.cells[b]));
-    }
   if (start) {
     search.search(*start, -1, 0, r);
     ++m.stats.searches;
@@ -196,45 +214,31 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   std::vector<int> seed(p.clusters.size());
   for (std::size_t c = 0; c < seed.size(); ++c) seed[c] = int(c);
   ConnectionPlanner astar(grids.geometry, grids.free);
-  std::vector<CellIndex> between;
   Tour tour;
   TourReport report;
   for (;;) {
     TourSettings ts = settings.tour;
     if (out.stats.rounds > 0) ts.restarts = 0;  // improve the last tour, now with exact costs where it needed them
-    // Half of what is left per round: a round that spent everything left
-    // none to re-solve once the guessed pairs it used are exact.
-    const std::size_t left = settings.tour.max_iterations > out.stats.iterations
-                                 ? settings.tour.max_iterations - out.stats.iterations
-                                 : 0;
-    ts.max_iterations = std::min(left, std::max<std::size_t>(left / 2, 2000));
-    if (out.stats.rounds > 0) ts.kicks = std::min<std::size_t>(ts.kicks, 10);
+    ts.max_iterations = settings.tour.max_iterations > out.stats.iterations
+                            ? settings.tour.max_iterations - out.stats.iterations
+                            : 0;
     tour = solveTour(p, seed, ts, &report);
     ++out.stats.rounds;
     out.stats.iterations += report.iterations;
     out.stats.converged = report.converged;
-    // Plan exactly every pair the tour uses whose cost is only a guess.
-    std::size_t fixed = 0;
-    for (std::size_t k = 1; k < tour.order.size(); ++k) {
-      const int a = p.clusters[std::size_t(tour.order[k - 1])][std::size_t(tour.option[k - 1])].exit;
-      const int b = p.clusters[std::size_t(tour.order[k])][std::size_t(tour.option[k])].entry;
-      const std::size_t ab = std::size_t(a) * p.portals + std::size_t(b);
-      if (m.exact[ab]) continue;
-      double cost = 0;
-      if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
-        throw std::logic_error("optimizeOrder: two areas of one region are not connected");
-      p.cost[ab] = m.bound[ab] = cost;
-      m.exact[ab] = 1;
-      ++fixed;
-    }
+    // Plan exactly every pair the tour uses whose cost is only a guess (a
+    // chain is a real path: the exact cost can only make the tour cheaper,
+    // so those wait for the last round).
+    const std::size_t fixed = planExactly(p, m, tour, astar, false);
     out.stats.exact_pairs += fixed;
     if (fixed == 0) break;
     seed = tour.order;
-    if (out.stats.rounds >= settings.max_rounds) {  // the tour's cost is now exact; keep it
-      tour.cost = tourCost(p, tour);
-      break;
-    }
+    if (out.stats.rounds >= settings.max_rounds) break;
   }
+  // The chains the final tour uses, exactly: its cost is then that of the
+  // connections the planner draws.
+  out.stats.exact_pairs += planExactly(p, m, tour, astar, true);
+  tour.cost = tourCost(p, tour);
   out.stats.cost = tour.cost;
   TourProblem bounds = p;
   bounds.cost = m.bound;

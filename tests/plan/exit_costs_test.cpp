@@ -1,10 +1,13 @@
-// The multi-target search against one A* per pair (the same cost model), and
-// its truncation: unsettled targets cost at least the radius.
+// The multi-target search against one A* per pair (the same cost model),
+// forwards and backwards; its truncation (unsettled targets cost at least
+// the radius); and the neighbours it joins with two searches in all.
 #include "climbcover/plan/exit_costs.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <random>
 
 #include "climbcover/plan/connecting_segment.hpp"
 #include "climbcover/plan/traversability.hpp"
@@ -67,4 +70,90 @@ TEST(MultiTargetSearch, RejectsBadTargets) {
   EXPECT_THROW(search.setTargets({{1, 1}, {1, 1}}, {0, 1}), std::invalid_argument);
   EXPECT_THROW(search.setTargets({{1, 1}}, {-1}), std::invalid_argument);
   EXPECT_THROW(search.setTargets({{1, 1}}, {0, 1}), std::invalid_argument);
+}
+
+namespace {
+
+struct RandomTargets {
+  Traversability t;
+  std::vector<CellIndex> cells;
+  std::vector<int> groups;
+};
+
+RandomTargets randomTargets(unsigned seed, std::size_t count) {
+  RandomTargets r;
+  const GridAssets a = randomAssets(seed, 40 + int(seed % 5) * 7, 50 + int(seed % 3) * 11, 6);
+  r.t = computeTraversability(a, 1);
+  std::mt19937 rng(seed);
+  std::vector<CellIndex> free_cells;
+  for (int i = 0; i < r.t.geometry.i_max; ++i)
+    for (int j = 0; j < r.t.geometry.j_max; ++j)
+      if (r.t.isFree(i, j)) free_cells.push_back({i, j});
+  std::shuffle(free_cells.begin(), free_cells.end(), rng);
+  const std::size_t n = std::min(free_cells.size(), count);
+  r.cells.assign(free_cells.begin(), free_cells.begin() + std::ptrdiff_t(n));
+  for (std::size_t k = 0; k < n; ++k) r.groups.push_back(int(k / 3));
+  return r;
+}
+
+}  // namespace
+
+TEST(MultiTargetSearch, ReverseCostsAreTheConnectionsIntoTheSource) {
+  // Steps cost the weight of the cell entered, so a -> b and b -> a differ;
+  // the backward search must give the first, as A* from each target does.
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const RandomTargets x = randomTargets(seed, 20);
+    if (x.cells.empty()) continue;
+    MultiTargetSearch search(x.t.geometry, x.t.free);
+    search.setTargets(x.cells, x.groups);
+    ConnectionPlanner astar(x.t.geometry, x.t.free);
+    MultiTargetSearch::Result r;
+    std::vector<CellIndex> between;
+    for (std::size_t s = 0; s < x.cells.size(); s += 4) {
+      search.search(x.cells[s], x.groups[s], 0, r, true);
+      for (std::size_t k = 0; k < x.cells.size(); ++k) {
+        double cost = 0;
+        if (astar.connect(x.cells[k], x.cells[s], between, cost))
+          EXPECT_NEAR(r.cost[k], cost, 1e-9 * (1 + cost)) << "seed " << seed << " " << k << " -> " << s;
+        else
+          EXPECT_EQ(r.cost[k], std::numeric_limits<double>::infinity());
+      }
+    }
+  }
+}
+
+TEST(MultiTargetSearch, JoinedNeighboursAreRealPathsThatConnectEachRegion) {
+  // Every joined pair costs at least its exact cost (a real path); the
+  // pairs joined link every target of a region to every other (chains of
+  // them, Floyd-Warshall), and never two regions; and some pairs are exact.
+  std::size_t joined = 0, exact = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const RandomTargets x = randomTargets(seed, 30);
+    const std::size_t n = x.cells.size();
+    if (n == 0) continue;
+    MultiTargetSearch search(x.t.geometry, x.t.free);
+    search.setTargets(x.cells, x.groups);
+    std::vector<double> pairs;
+    search.joinNeighbours(pairs);
+    ASSERT_EQ(pairs.size(), n * n);
+    std::vector<double> chain = pairs;
+    for (std::size_t a = 0; a < n; ++a) chain[a * n + a] = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b) chain[a * n + b] = std::min(chain[a * n + b], chain[a * n + k] + chain[k * n + b]);
+    MultiTargetSearch::Result r;
+    for (std::size_t a = 0; a < n; ++a) {
+      search.search(x.cells[a], x.groups[a], 0, r);
+      for (std::size_t b = 0; b < n; ++b) {
+        const bool same = x.t.regionAt(x.cells[a]) == x.t.regionAt(x.cells[b]);
+        EXPECT_EQ(chain[a * n + b] != std::numeric_limits<double>::infinity(), same) << "seed " << seed;
+        if (a == b || pairs[a * n + b] == std::numeric_limits<double>::infinity()) continue;
+        ++joined;
+        EXPECT_GE(pairs[a * n + b], r.cost[b] - 1e-9 * (1 + r.cost[b])) << "seed " << seed;
+        exact += pairs[a * n + b] <= r.cost[b] + 1e-9 * (1 + r.cost[b]);
+      }
+    }
+  }
+  EXPECT_GT(joined, 100u);
+  EXPECT_GT(exact, joined / 2) << exact << " of " << joined << " joined pairs exact";
 }

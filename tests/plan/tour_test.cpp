@@ -119,7 +119,7 @@ TEST(Tour, RandomGridsMatchTheExactOptimum) {
   int cases = 0, matches = 0, tried = 0;
   double worst = 1.0;
   OrderSettings full;
-  full.neighbours = 0;  // no truncation: every pair exact
+  full.exact_matrix = true;  // every pair exact
   for (unsigned seed = 1; cases < 200 && seed < 5000; ++seed) {
     std::mt19937 rng(seed);
     const int rows = 20 + int(rng() % 20), cols = 24 + int(rng() % 40);

@@ -38,11 +38,9 @@
 namespace climbcover {
 
 struct OrderSettings {
-  // Each search (forwards from a corner, and backwards into it) stops once
-  // it has reached this many other clusters; the other pairs are chains of
-  // known connections (docs/ordering.md). 1 settles 2.5 times fewer cells
-  // than 3 on the example (22 times on the A330-MRTT) for tours as short.
-  std::size_t neighbours = 1;
+  // Every pair by a full search per corner (the tests' oracle, small
+  // grids); else two searches in all and chains (docs/ordering.md).
+  bool exact_matrix = false;
   std::size_t max_rounds = 16;  // solve / plan the unknown pairs it used / solve again
   TourSettings tour;
 };
@@ -78,7 +76,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
 struct OrderModel {
   std::vector<std::vector<int>> runs;  // per cluster: segments in sweep order
   std::vector<CellIndex> cells;        // per portal
-  std::vector<std::uint8_t> exact;     // portals x portals: 1 where cost is exact
+  std::vector<std::uint8_t> exact;     // portals x portals: 1 where cost is exact, 2 a chain, 0 a guess
   std::vector<double> bound;           // portals x portals: cost where exact, else a lower bound on it
   TourProblem problem;
   TourStatistics stats;
