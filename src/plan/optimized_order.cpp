@@ -72,11 +72,12 @@ std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, Connect
   return fixed;
 }
 
-}  // namespace
-
-OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
-                           const Traversability& grids, int region, const std::optional<CellIndex>& start,
-                           const OrderSettings& settings) {
+// `astar` is shared with optimizeOrder's exact pairs: each planner's state
+// array is a fresh allocation, and its first touch (page faults) cost about
+// as much as the searches on a paper-size grid.
+OrderModel buildModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                      const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                      const OrderSettings& settings, ConnectionPlanner& astar) {
   OrderModel m;
   // Clusters: each area's segments of the region, in ascending j. An area
   // whose segments leave the region and come back (not seen, but cheap to
@@ -115,7 +116,6 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
   p.portals = m.cells.size();
 
   // Options and internal costs (A*, as the connections will be drawn).
-  ConnectionPlanner astar(grids.geometry, grids.free);
   std::vector<int> order;
   std::vector<std::uint8_t> rev;
   std::vector<CellIndex> between;
@@ -200,10 +200,20 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
   return m;
 }
 
+}  // namespace
+
+OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                           const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                           const OrderSettings& settings) {
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  return buildModel(segments, areas, grids, region, start, settings, astar);
+}
+
 OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                              const Traversability& grids, int region, const std::optional<CellIndex>& start,
                              const OrderSettings& settings) {
-  OrderModel m = buildOrderModel(segments, areas, grids, region, start, settings);
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  OrderModel m = buildModel(segments, areas, grids, region, start, settings, astar);
   TourProblem& p = m.problem;
   OptimizedOrder out;
   out.stats = m.stats;
@@ -213,7 +223,6 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   // Seed: Algorithm 1's order (clusters come in area order).
   std::vector<int> seed(p.clusters.size());
   for (std::size_t c = 0; c < seed.size(); ++c) seed[c] = int(c);
-  ConnectionPlanner astar(grids.geometry, grids.free);
   Tour tour;
   TourReport report;
   for (;;) {
