@@ -119,6 +119,11 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
   if (targets_left == 0) out.complete = true;
 }
 
+// Dial's buckets, exact here: every step costs w >= 1 (eq. 6), so with
+// buckets one cost unit wide nothing settled from bucket k lands in k, and a
+// cell's cost is final when its bucket is reached. A step costs at most
+// 2 sqrt 2 < 3, so four buckets in a ring hold everything pending. No heap:
+// this pass settles every free cell, twice per plan.
 template <class Settle>
 std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& label, Settle&& settle) {
   if (++generation_ == 0) {
@@ -127,34 +132,46 @@ std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& 
   }
   const std::uint32_t gen = generation_;
   label.assign(state_.size(), -1);
-  OpenList& open = *open_;
-  open.reset(0.0);
+  struct Entry {
+    double g;
+    std::uint32_t idx;
+  };
+  std::vector<Entry> ring[4];
+  std::size_t pending = 0;
   for (std::size_t k = 0; k < state_.size(); ++k) {
     const std::int32_t t = state_[k].target;
     if (t < 0) continue;
     state_[k].g = 0;
     state_[k].stamp = gen;
     label[k] = t;
-    open.push({0.0, 0.0, std::uint32_t(k), std::int32_t(k / width_)});
+    ring[0].push_back({0.0, std::uint32_t(k)});
+    ++pending;
   }
   std::size_t expanded = 0;
-  Node n{};
-  while (open.pop(n)) {
-    if (n.g > state_[n.idx].g) continue;  // stale
-    ++expanded;
-    settle(n, label[n.idx]);
-    for (int k = 0; k < 8; ++k) {
-      const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
-      CellState& c = state_[nb];
-      if (c.target == kBlocked) continue;
-      const int nr = n.row + kDi[k];
-      const double gn = n.g + weight_[std::size_t(reverse ? n.row : nr)] * kLen[k];
-      if (c.stamp == gen && gn >= c.g) continue;
-      c.g = gn;
-      c.stamp = gen;
-      label[nb] = label[n.idx];
-      open.push({gn, gn, nb, nr});
+  for (std::size_t bucket = 0; pending > 0; ++bucket) {
+    std::vector<Entry>& here = ring[bucket & 3];
+    for (std::size_t q = 0; q < here.size(); ++q) {
+      const Entry e = here[q];
+      if (e.g > state_[e.idx].g) continue;  // stale
+      ++expanded;
+      const int row = int(e.idx / width_);
+      settle(Node{e.g, e.g, e.idx, row}, label[e.idx]);
+      for (int k = 0; k < 8; ++k) {
+        const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
+        CellState& c = state_[nb];
+        if (c.target == kBlocked) continue;
+        const int nr = row + kDi[k];
+        const double gn = e.g + weight_[std::size_t(reverse ? row : nr)] * kLen[k];
+        if (c.stamp == gen && gn >= c.g) continue;
+        c.g = gn;
+        c.stamp = gen;
+        label[nb] = label[e.idx];
+        ring[std::size_t(gn) & 3].push_back({gn, nb});
+        ++pending;
+      }
     }
+    pending -= here.size();
+    here.clear();
   }
   return expanded;
 }
