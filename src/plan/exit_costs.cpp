@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bucket_queue.hpp"
+#include "large_buffer.hpp"
 
 namespace climbcover {
 namespace {
@@ -123,15 +124,15 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
 // buckets one cost unit wide nothing settled from bucket k lands in k, and a
 // cell's cost is final when its bucket is reached. A step costs at most
 // 2 sqrt 2 < 3, so four buckets in a ring hold everything pending. No heap:
-// this pass settles every free cell, twice per plan.
-template <class Settle>
-std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& label, Settle&& settle) {
+// this pass settles every free cell of the grid.
+std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vector<double>& back) {
   if (++generation_ == 0) {
     for (CellState& c : state_) c.stamp = 0;
     generation_ = 1;
   }
   const std::uint32_t gen = generation_;
-  label.assign(state_.size(), -1);
+  detail::assignLarge(label, state_.size(), std::int32_t(-1));
+  detail::assignLarge(back, state_.size(), 0.0);
   struct Entry {
     double g;
     std::uint32_t idx;
@@ -155,17 +156,17 @@ std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& 
       if (e.g > state_[e.idx].g) continue;  // stale
       ++expanded;
       const int row = int(e.idx / width_);
-      settle(Node{e.g, e.g, e.idx, row}, label[e.idx]);
       for (int k = 0; k < 8; ++k) {
         const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
         CellState& c = state_[nb];
         if (c.target == kBlocked) continue;
         const int nr = row + kDi[k];
-        const double gn = e.g + weight_[std::size_t(reverse ? row : nr)] * kLen[k];
+        const double gn = e.g + weight_[std::size_t(nr)] * kLen[k];
         if (c.stamp == gen && gn >= c.g) continue;
         c.g = gn;
         c.stamp = gen;
         label[nb] = label[e.idx];
+        back[nb] = back[e.idx] + weight_[std::size_t(row)] * kLen[k];  // the step nb -> e enters e
         ring[std::size_t(gn) & 3].push_back({gn, nb});
         ++pending;
       }
@@ -179,22 +180,28 @@ std::size_t MultiTargetSearch::fromAll(bool reverse, std::vector<std::int32_t>& 
 std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   const std::size_t t = groups_.size();
   pairs.assign(t * t, std::numeric_limits<double>::infinity());
-  forward_g_.assign(state_.size(), 0.0);
-  std::size_t expanded = fromAll(false, forward_of_, [&](const Node& n, std::int32_t) { forward_g_[n.idx] = n.g; });
-  std::vector<std::int32_t> backward_of;
-  expanded += fromAll(true, backward_of, [&](const Node& y, std::int32_t b) {
-    // y's cost to b is final; every step x -> y into it closes a path.
-    for (int k = 0; k < 8; ++k) {
-      const std::uint32_t x = std::uint32_t(std::ptrdiff_t(y.idx) - offset_[k]);  // x + offset_[k] == y
-      const std::int32_t a = forward_of_[x];
-      if (a < 0 || a == b || state_[x].target == kBlocked) continue;
-      const double c = forward_g_[x] + weight_[std::size_t(y.row)] * kLen[k] + y.g;
-      double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
-      if (c < slot) slot = c;
+  std::vector<std::int32_t> label;
+  std::vector<double> back;
+  const std::size_t expanded = flood(label, back);
+  const std::uint32_t gen = generation_;
+  // Every step x -> y between cells of two targets' trees closes a path.
+  // Rows in order: the scan reads rows r - 1..r + 1 only (the search itself
+  // jumps about the whole grid).
+  const std::size_t height = state_.size() / width_;
+  for (std::size_t r = 1; r + 1 < height; ++r)
+    for (std::size_t col = 1; col + 1 < width_; ++col) {
+      const std::size_t y = r * width_ + col;
+      if (state_[y].stamp != gen || state_[y].target == kBlocked) continue;
+      const std::int32_t b = label[y];
+      for (int k = 0; k < 8; ++k) {
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);  // x + offset_[k] == y
+        const std::int32_t a = label[x];
+        if (a < 0 || a == b || state_[x].stamp != gen) continue;
+        const double c = state_[x].g + weight_[r] * kLen[k] + back[y];
+        double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
+        if (c < slot) slot = c;
+      }
     }
-  });
-  std::vector<double>().swap(forward_g_);
-  std::vector<std::int32_t>().swap(forward_of_);
   return expanded;
 }
 

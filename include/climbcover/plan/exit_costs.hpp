@@ -52,17 +52,17 @@ class MultiTargetSearch {
   // instead (a step into a cell costs that cell's weight, so the two differ).
   void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out, bool reverse = false);
 
-  // Neighbouring targets joined by two searches in all, however many targets
-  // (Mehlhorn's Voronoi construction): one Dijkstra from every target at
-  // once labels each cell with its nearest target a and the cost from it;
-  // one backwards into every target labels it with the target b it is
-  // cheapest to reach and that cost. A step x -> y with x labelled a and y
-  // labelled b is then a real path a -> x -> y -> b. `pairs` (targets x
-  // targets, row = from) gets the cheapest such path per pair of distinct
-  // targets, +infinity where no step joins them. Not the exact cost (the
-  // best path may cross a third target's cells), never below it; the pairs
-  // so joined connect every target of a region to every other. Returns the
-  // cells settled.
+  // Neighbouring targets joined by one search in all, however many targets
+  // (after Mehlhorn's Voronoi construction): one Dijkstra from every target
+  // at once labels each cell with its nearest target a, the cost from it,
+  // and the cost of the same tree path walked back to a. A step x -> y with
+  // x labelled a and y labelled b is then a real path a -> x -> y -> b (the
+  // last part b's tree path walked backwards, which may cost a little more
+  // than the best way from y to b: a step costs the weight of the cell it
+  // enters). `pairs` (targets x targets, row = from) gets the cheapest such
+  // path per pair of distinct targets, +infinity where no step joins them:
+  // never below the exact cost; the pairs so joined connect every target of
+  // a region to every other. Returns the cells settled.
   std::size_t joinNeighbours(std::vector<double>& pairs);
 
  private:
@@ -86,17 +86,14 @@ class MultiTargetSearch {
   };
   static constexpr std::int32_t kFree = -1, kBlocked = -2;
   std::vector<CellState> state_;
-  std::vector<double> forward_g_;         // joinNeighbours: per padded cell, cost from its nearest target
-  std::vector<std::int32_t> forward_of_;  // and that target, -1 where the search did not reach
   std::vector<int> groups_;
   std::vector<std::uint32_t> group_size_;
   std::uint32_t generation_ = 0;
   std::unique_ptr<OpenList> open_;
   std::ptrdiff_t offset_[8];
-  // One Dijkstra from every target at once; `settle(cell, g, label)` for each
-  // cell in cost order, `label` the target whose search reached it.
-  template <class Settle>
-  std::size_t fromAll(bool reverse, std::vector<std::int32_t>& label, Settle&& settle);
+  // The Dijkstra from every target at once behind joinNeighbours: per
+  // padded cell, its target (-1: not reached) and the cost back to it.
+  std::size_t flood(std::vector<std::int32_t>& label, std::vector<double>& back);
   std::uint32_t padded(CellIndex c) const { return std::uint32_t((std::size_t(c.i) + 1) * width_ + std::size_t(c.j) + 1); }
 };
 
