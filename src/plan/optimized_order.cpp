@@ -140,7 +140,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
   }
 
   // The matrix. For the tests' oracle, one full search per corner: every
-  // pair exact. Otherwise two searches in all (joinNeighbours): neighbouring
+  // pair exact. Otherwise one search in all (joinNeighbours): neighbouring
   // corners joined by real paths, every other pair, for the solver, the
   // cheapest chain of those through other corners (Floyd-Warshall), so never
   // below the exact cost and consistent with the rest. The bound matrix
@@ -166,7 +166,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
     }
   } else {
     m.stats.expanded += search.joinNeighbours(p.cost);
-    m.stats.searches += 2;
+    m.stats.searches += 1;
     for (std::size_t a = 0; a < p.portals; ++a) p.cost[a * p.portals + a] = 0;
     closeOver(p.cost, p.portals);
     std::vector<double> prefix(std::size_t(grids.geometry.i_max) + 1, 0.0);

@@ -9,16 +9,15 @@
 // lower (+theta) or upper (-theta) end; the runs then alternate direction,
 // so the exit corner follows from the parity of the number of runs. An
 // option's internal cost is the weighted A* cost of the connections inside
-// the sweep. The corners are the portals of tour.hpp; the portal x portal
-// matrix comes from two truncated multi-target Dijkstras per corner
-// (exit_costs.hpp), one forwards and one backwards, exact for each corner's
-// `neighbours` nearest clusters both ways; every other pair costs, for the
-// solver, the cheapest chain of known connections through other corners (a
-// real path, so never below the exact cost; a guess where no chain joins
-// them), and holds a lower bound for the bound (the searches' radius, or
-// the Euclidean index distance). Each such pair that a tour uses is then
-// planned exactly by A* and the tour solved again from there, until the tour
-// uses exact costs only. With --start the start cell is one more source,
+// the sweep. The corners are the portals of tour.hpp. The portal x portal
+// matrix comes from one Dijkstra from every corner at once
+// (MultiTargetSearch::joinNeighbours, exit_costs.hpp), which joins each
+// corner to its neighbours by real paths; every other pair costs, for the
+// solver, the cheapest chain of joined pairs through other corners, so
+// every cost is a real path's (never below the exact one). The bound matrix
+// holds a lower bound per pair (the A*'s admissible row bound). The pairs
+// the final tour uses are then planned exactly by A*, so its cost is that of
+// the connections drawn. With --start the start cell is one more source,
 // searched in full.
 //
 // The result is deterministic: the searches are, and the solver counts
@@ -39,7 +38,7 @@ namespace climbcover {
 
 struct OrderSettings {
   // Every pair by a full search per corner (the tests' oracle, small
-  // grids); else two searches in all and chains (docs/ordering.md).
+  // grids); else one search in all and chains (docs/ordering.md).
   bool exact_matrix = false;
   std::size_t max_rounds = 16;  // solve / plan the unknown pairs it used / solve again
   TourSettings tour;
