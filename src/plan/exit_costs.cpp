@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bucket_queue.hpp"
+#include "large_buffer.hpp"
 
 namespace climbcover {
 namespace {
@@ -62,7 +63,8 @@ void MultiTargetSearch::setTargets(const std::vector<CellIndex>& cells, const st
   }
 }
 
-void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out) {
+void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out,
+                               bool reverse) {
   if (!geometry_.inside(source.i, source.j) || state_[padded(source)].target == kBlocked)
     throw std::invalid_argument("MultiTargetSearch: the source must be a free cell");
   out.cost.assign(groups_.size(), std::numeric_limits<double>::infinity());
@@ -107,7 +109,8 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
       CellState& c = state_[nb];
       if (c.target == kBlocked) continue;
       const int nr = n.row + kDi[k];
-      const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];
+      // Forwards the step n -> nb enters nb; backwards it is nb -> n, into n.
+      const double gn = n.g + weight_[std::size_t(reverse ? n.row : nr)] * kLen[k];
       if (c.stamp == gen && gn >= c.g) continue;
       c.g = gn;
       c.stamp = gen;
@@ -115,6 +118,91 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
     }
   }
   if (targets_left == 0) out.complete = true;
+}
+
+// Dial's buckets, exact here: every step costs w >= 1 (eq. 6), so with
+// buckets one cost unit wide nothing settled from bucket k lands in k, and a
+// cell's cost is final when its bucket is reached. A step costs at most
+// 2 sqrt 2 < 3, so four buckets in a ring hold everything pending. No heap:
+// this pass settles every free cell of the grid.
+std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vector<double>& back) {
+  if (++generation_ == 0) {
+    for (CellState& c : state_) c.stamp = 0;
+    generation_ = 1;
+  }
+  const std::uint32_t gen = generation_;
+  detail::assignLarge(label, state_.size(), std::int32_t(-1));
+  detail::assignLarge(back, state_.size(), 0.0);
+  struct Entry {
+    double g;
+    std::uint32_t idx;
+  };
+  std::vector<Entry> ring[4];
+  std::size_t pending = 0;
+  for (std::size_t k = 0; k < state_.size(); ++k) {
+    const std::int32_t t = state_[k].target;
+    if (t < 0) continue;
+    state_[k].g = 0;
+    state_[k].stamp = gen;
+    label[k] = t;
+    ring[0].push_back({0.0, std::uint32_t(k)});
+    ++pending;
+  }
+  std::size_t expanded = 0;
+  for (std::size_t bucket = 0; pending > 0; ++bucket) {
+    std::vector<Entry>& here = ring[bucket & 3];
+    for (std::size_t q = 0; q < here.size(); ++q) {
+      const Entry e = here[q];
+      if (e.g > state_[e.idx].g) continue;  // stale
+      ++expanded;
+      const int row = int(e.idx / width_);
+      for (int k = 0; k < 8; ++k) {
+        const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
+        CellState& c = state_[nb];
+        if (c.target == kBlocked) continue;
+        const int nr = row + kDi[k];
+        const double gn = e.g + weight_[std::size_t(nr)] * kLen[k];
+        if (c.stamp == gen && gn >= c.g) continue;
+        c.g = gn;
+        c.stamp = gen;
+        label[nb] = label[e.idx];
+        back[nb] = back[e.idx] + weight_[std::size_t(row)] * kLen[k];  // the step nb -> e enters e
+        ring[std::size_t(gn) & 3].push_back({gn, nb});
+        ++pending;
+      }
+    }
+    pending -= here.size();
+    here.clear();
+  }
+  return expanded;
+}
+
+std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
+  const std::size_t t = groups_.size();
+  pairs.assign(t * t, std::numeric_limits<double>::infinity());
+  std::vector<std::int32_t> label;
+  std::vector<double> back;
+  const std::size_t expanded = flood(label, back);
+  const std::uint32_t gen = generation_;
+  // Every step x -> y between cells of two targets' trees closes a path.
+  // Rows in order: the scan reads rows r - 1..r + 1 only (the search itself
+  // jumps about the whole grid).
+  const std::size_t height = state_.size() / width_;
+  for (std::size_t r = 1; r + 1 < height; ++r)
+    for (std::size_t col = 1; col + 1 < width_; ++col) {
+      const std::size_t y = r * width_ + col;
+      if (state_[y].stamp != gen || state_[y].target == kBlocked) continue;
+      const std::int32_t b = label[y];
+      for (int k = 0; k < 8; ++k) {
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);  // x + offset_[k] == y
+        const std::int32_t a = label[x];
+        if (a < 0 || a == b || state_[x].stamp != gen) continue;
+        const double c = state_[x].g + weight_[r] * kLen[k] + back[y];
+        double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
+        if (c < slot) slot = c;
+      }
+    }
+  return expanded;
 }
 
 }  // namespace climbcover

@@ -32,15 +32,52 @@ void sweep(const std::vector<int>& runs, int o, std::vector<int>& order, std::ve
 CellIndex beginOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_last, s.j} : CellIndex{s.i_first, s.j}; }
 CellIndex endOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s.i_first, s.j} : CellIndex{s.i_last, s.j}; }
 
-constexpr double kGuess = 1.3;
+constexpr double kGuess = 4.0;  // times the bound, for a pair no path joined (none does in one region)
 
-double euclid(CellIndex a, CellIndex b) { return std::hypot(double(a.i - b.i), double(a.j - b.j)); }
 
-}  // namespace
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
-                           const Traversability& grids, int region, const std::optional<CellIndex>& start,
-                           const OrderSettings& settings) {
+// All-pairs shortest chains in place over an n x n matrix (kInf: no edge).
+void closeOver(std::vector<double>& d, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* dk = &d[k * n];
+    for (std::size_t a = 0; a < n; ++a) {
+      const double dak = d[a * n + k];
+      if (dak == kInf || a == k) continue;
+      double* da = &d[a * n];
+      for (std::size_t b = 0; b < n; ++b) da[b] = std::min(da[b], dak + dk[b]);
+    }
+  }
+}
+
+constexpr std::uint8_t kChain = 2;  // OrderModel::exact: the cost of a chain of known connections
+
+// A* for every pair `tour` uses whose cost is a guess (and, with `chains`,
+// a chain); returns how many.
+std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, ConnectionPlanner& astar, bool chains) {
+  std::vector<CellIndex> between;
+  std::size_t fixed = 0;
+  for (std::size_t k = 1; k < tour.order.size(); ++k) {
+    const int a = p.clusters[std::size_t(tour.order[k - 1])][std::size_t(tour.option[k - 1])].exit;
+    const int b = p.clusters[std::size_t(tour.order[k])][std::size_t(tour.option[k])].entry;
+    const std::size_t ab = std::size_t(a) * p.portals + std::size_t(b);
+    if (m.exact[ab] == 1 || (m.exact[ab] == kChain && !chains)) continue;
+    double cost = 0;
+    if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
+      throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+    p.cost[ab] = m.bound[ab] = cost;
+    m.exact[ab] = 1;
+    ++fixed;
+  }
+  return fixed;
+}
+
+// `astar` is shared with optimizeOrder's exact pairs: each planner's state
+// array is a fresh allocation, and its first touch (page faults) cost about
+// as much as the searches on a paper-size grid.
+OrderModel buildModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                      const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                      const OrderSettings& settings, ConnectionPlanner& astar) {
   OrderModel m;
   // Clusters: each area's segments of the region, in ascending j. An area
   // whose segments leave the region and come back (not seen, but cheap to
@@ -79,7 +116,6 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
   p.portals = m.cells.size();
 
   // Options and internal costs (A*, as the connections will be drawn).
-  ConnectionPlanner astar(grids.geometry, grids.free);
   std::vector<int> order;
   std::vector<std::uint8_t> rev;
   std::vector<CellIndex> between;
@@ -103,28 +139,51 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
     }
   }
 
-  // The matrix: one truncated multi-target search per portal.
-  p.cost.assign(p.portals * p.portals, 0.0);
-  m.exact.assign(p.portals * p.portals, 0);
-  m.bound.assign(p.portals * p.portals, 0.0);
+  // The matrix. For the tests' oracle, one full search per corner: every
+  // pair exact. Otherwise one search in all (joinNeighbours): neighbouring
+  // corners joined by real paths, every other pair, for the solver, the
+  // cheapest chain of those through other corners (Floyd-Warshall), so never
+  // below the exact cost and consistent with the rest. The bound matrix
+  // holds a lower bound per pair: the exact cost where known, else the A*'s
+  // admissible row bound (every row between entered once at its weight).
+  const std::size_t pp = p.portals * p.portals;
+  p.cost.assign(pp, kInf);
+  m.exact.assign(pp, 0);
+  m.bound.assign(pp, 0.0);
   MultiTargetSearch search(grids.geometry, grids.free);
   search.setTargets(m.cells, portal_cluster);
   MultiTargetSearch::Result r;
-  for (std::size_t a = 0; a < p.portals; ++a) {
-    search.search(m.cells[a], portal_cluster[a], settings.neighbours, r);
-    ++m.stats.searches;
-    m.stats.expanded += r.expanded;
-    for (std::size_t b = 0; b < p.portals; ++b) {
-      const bool known = r.cost[b] != std::numeric_limits<double>::infinity();
-      const double bound = std::max(r.radius, euclid(m.cells[a], m.cells[b]));
-      m.bound[a * p.portals + b] = known ? r.cost[b] : bound;
-      // For the solver, a guess rather than the bound: an optimistic cost
-      // draws every tour to the pairs it does not know, and each one costs
-      // a round of A* and solving. Long connections cost about 1.3 times
-      // their Euclidean length (w between 1 and 2, detours).
-      p.cost[a * p.portals + b] = known ? r.cost[b] : std::max(r.radius, kGuess * euclid(m.cells[a], m.cells[b]));
-      m.exact[a * p.portals + b] = known ? 1 : 0;
+  if (settings.exact_matrix) {
+    for (std::size_t a = 0; a < p.portals; ++a) {
+      search.search(m.cells[a], portal_cluster[a], 0, r);
+      ++m.stats.searches;
+      m.stats.expanded += r.expanded;
+      for (std::size_t b = 0; b < p.portals; ++b) {
+        if (r.cost[b] == kInf) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+        p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[b];
+        m.exact[a * p.portals + b] = 1;
+      }
     }
+  } else {
+    m.stats.expanded += search.joinNeighbours(p.cost);
+    m.stats.searches += 1;
+    for (std::size_t a = 0; a < p.portals; ++a) p.cost[a * p.portals + a] = 0;
+    closeOver(p.cost, p.portals);
+    std::vector<double> prefix(std::size_t(grids.geometry.i_max) + 1, 0.0);
+    for (int i = 0; i < grids.geometry.i_max; ++i)
+      prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + 1.0 + std::fabs(std::cos(grids.geometry.theta(i)));
+    for (std::size_t a = 0; a < p.portals; ++a)
+      for (std::size_t b = 0; b < p.portals; ++b) {
+        const CellIndex x = m.cells[a], y = m.cells[b];
+        const double rows = x.i < y.i ? prefix[std::size_t(y.i) + 1] - prefix[std::size_t(x.i) + 1]
+                                      : prefix[std::size_t(x.i)] - prefix[std::size_t(y.i)];
+        const double di = std::abs(x.i - y.i), dj = std::abs(x.j - y.j);
+        m.bound[a * p.portals + b] = a == b ? 0.0 : rows + dj - (2.0 - M_SQRT2) * std::min(di, dj);
+        double& c = p.cost[a * p.portals + b];
+        if (c == kInf)  // joined by nothing: cannot happen within one region; keep the solver finite
+          c = kGuess * (m.bound[a * p.portals + b] + 1.0);
+        m.exact[a * p.portals + b] = a == b ? 1 : kChain;
+      }
   }
   if (start) {
     search.search(*start, -1, 0, r);
@@ -141,10 +200,20 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
   return m;
 }
 
+}  // namespace
+
+OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
+                           const Traversability& grids, int region, const std::optional<CellIndex>& start,
+                           const OrderSettings& settings) {
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  return buildModel(segments, areas, grids, region, start, settings, astar);
+}
+
 OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                              const Traversability& grids, int region, const std::optional<CellIndex>& start,
                              const OrderSettings& settings) {
-  OrderModel m = buildOrderModel(segments, areas, grids, region, start, settings);
+  ConnectionPlanner astar(grids.geometry, grids.free);
+  OrderModel m = buildModel(segments, areas, grids, region, start, settings, astar);
   TourProblem& p = m.problem;
   OptimizedOrder out;
   out.stats = m.stats;
@@ -154,8 +223,6 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   // Seed: Algorithm 1's order (clusters come in area order).
   std::vector<int> seed(p.clusters.size());
   for (std::size_t c = 0; c < seed.size(); ++c) seed[c] = int(c);
-  ConnectionPlanner astar(grids.geometry, grids.free);
-  std::vector<CellIndex> between;
   Tour tour;
   TourReport report;
   for (;;) {
@@ -168,28 +235,19 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
     ++out.stats.rounds;
     out.stats.iterations += report.iterations;
     out.stats.converged = report.converged;
-    // Plan exactly every pair the tour uses whose cost is only a guess.
-    std::size_t fixed = 0;
-    for (std::size_t k = 1; k < tour.order.size(); ++k) {
-      const int a = p.clusters[std::size_t(tour.order[k - 1])][std::size_t(tour.option[k - 1])].exit;
-      const int b = p.clusters[std::size_t(tour.order[k])][std::size_t(tour.option[k])].entry;
-      const std::size_t ab = std::size_t(a) * p.portals + std::size_t(b);
-      if (m.exact[ab]) continue;
-      double cost = 0;
-      if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
-        throw std::logic_error("optimizeOrder: two areas of one region are not connected");
-      p.cost[ab] = m.bound[ab] = cost;
-      m.exact[ab] = 1;
-      ++fixed;
-    }
+    // Plan exactly every pair the tour uses whose cost is only a guess (a
+    // chain is a real path: the exact cost can only make the tour cheaper,
+    // so those wait for the last round).
+    const std::size_t fixed = planExactly(p, m, tour, astar, false);
     out.stats.exact_pairs += fixed;
     if (fixed == 0) break;
     seed = tour.order;
-    if (out.stats.rounds >= settings.max_rounds) {  // the tour's cost is now exact; keep it
-      tour.cost = tourCost(p, tour);
-      break;
-    }
+    if (out.stats.rounds >= settings.max_rounds) break;
   }
+  // The chains the final tour uses, exactly: its cost is then that of the
+  // connections the planner draws.
+  out.stats.exact_pairs += planExactly(p, m, tour, astar, true);
+  tour.cost = tourCost(p, tour);
   out.stats.cost = tour.cost;
   TourProblem bounds = p;
   bounds.cost = m.bound;

@@ -48,7 +48,22 @@ class MultiTargetSearch {
   };
   // From the free cell `source`, until every target is settled or
   // `groups_wanted` groups other than `own_group` have a settled target (0 = no limit).
-  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out);
+  // reverse: the costs of the connections from each target to `source`
+  // instead (a step into a cell costs that cell's weight, so the two differ).
+  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out, bool reverse = false);
+
+  // Neighbouring targets joined by one search in all, however many targets
+  // (after Mehlhorn's Voronoi construction): one Dijkstra from every target
+  // at once labels each cell with its nearest target a, the cost from it,
+  // and the cost of the same tree path walked back to a. A step x -> y with
+  // x labelled a and y labelled b is then a real path a -> x -> y -> b (the
+  // last part b's tree path walked backwards, which may cost a little more
+  // than the best way from y to b: a step costs the weight of the cell it
+  // enters). `pairs` (targets x targets, row = from) gets the cheapest such
+  // path per pair of distinct targets, +infinity where no step joins them:
+  // never below the exact cost; the pairs so joined connect every target of
+  // a region to every other. Returns the cells settled.
+  std::size_t joinNeighbours(std::vector<double>& pairs);
 
  private:
   struct Node {
@@ -76,6 +91,9 @@ class MultiTargetSearch {
   std::uint32_t generation_ = 0;
   std::unique_ptr<OpenList> open_;
   std::ptrdiff_t offset_[8];
+  // The Dijkstra from every target at once behind joinNeighbours: per
+  // padded cell, its target (-1: not reached) and the cost back to it.
+  std::size_t flood(std::vector<std::int32_t>& label, std::vector<double>& back);
   std::uint32_t padded(CellIndex c) const { return std::uint32_t((std::size_t(c.i) + 1) * width_ + std::size_t(c.j) + 1); }
 };
 

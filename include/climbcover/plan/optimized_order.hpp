@@ -9,13 +9,15 @@
 // lower (+theta) or upper (-theta) end; the runs then alternate direction,
 // so the exit corner follows from the parity of the number of runs. An
 // option's internal cost is the weighted A* cost of the connections inside
-// the sweep. The corners are the portals of tour.hpp; the portal x portal
-// matrix comes from one truncated multi-target Dijkstra per corner
-// (exit_costs.hpp), exact for each corner's `neighbours` nearest clusters;
-// every other pair holds a lower bound (the search's radius, or the
-// Euclidean index distance), and each such pair that a tour uses is then
-// planned exactly by A* and the tour solved again from there, until the tour
-// uses exact costs only. With --start the start cell is one more source,
+// the sweep. The corners are the portals of tour.hpp. The portal x portal
+// matrix comes from one Dijkstra from every corner at once
+// (MultiTargetSearch::joinNeighbours, exit_costs.hpp), which joins each
+// corner to its neighbours by real paths; every other pair costs, for the
+// solver, the cheapest chain of joined pairs through other corners, so
+// every cost is a real path's (never below the exact one). The bound matrix
+// holds a lower bound per pair (the A*'s admissible row bound). The pairs
+// the final tour uses are then planned exactly by A*, so its cost is that of
+// the connections drawn. With --start the start cell is one more source,
 // searched in full.
 //
 // The result is deterministic: the searches are, and the solver counts
@@ -35,10 +37,9 @@
 namespace climbcover {
 
 struct OrderSettings {
-  // Each search stops once it has reached this many other clusters: on the
-  // example, 3 gives the shortest tours for the least work (5 and 8 settle
-  // 2.5 and 4.5 times the cells for tours no shorter, docs/ordering.md).
-  std::size_t neighbours = 3;
+  // Every pair by a full search per corner (the tests' oracle, small
+  // grids); else one search in all and chains (docs/ordering.md).
+  bool exact_matrix = false;
   std::size_t max_rounds = 16;  // solve / plan the unknown pairs it used / solve again
   TourSettings tour;
 };
@@ -74,7 +75,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
 struct OrderModel {
   std::vector<std::vector<int>> runs;  // per cluster: segments in sweep order
   std::vector<CellIndex> cells;        // per portal
-  std::vector<std::uint8_t> exact;     // portals x portals: 1 where cost is exact
+  std::vector<std::uint8_t> exact;     // portals x portals: 1 where cost is exact, 2 a chain, 0 a guess
   std::vector<double> bound;           // portals x portals: cost where exact, else a lower bound on it
   TourProblem problem;
   TourStatistics stats;
