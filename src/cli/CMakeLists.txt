@@ -21,6 +21,13 @@ target_link_libraries(climbcover PRIVATE climbcover_cli_io climbcover_prepare cl
 target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
 target_link_libraries(climbcover PRIVATE climbcover_coverage climbcover_mesh)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# One translation unit for the commands: each included CLI11 (header-only in
+# Debian's 2.1), whose inline code and global validators cost 8 s of CPU per
+# file in the release build and 45 s under ASan+UBSan at -O2 -g. Together:
+# 36 s instead of about 150 s (release). Their anonymous namespaces become
+# one: two files defining the same helper is a compile error, so name them
+# after their command.
+set_target_properties(climbcover PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_compile_definitions(climbcover PRIVATE CLIMBCOVER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # export --ros loads the bag writer module at run time; build it with the executable.
 add_dependencies(climbcover climbcover-rosbag)
