@@ -148,7 +148,10 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
   skin.cell_begin[g.cells()] = std::uint32_t(total);
   skin.samples.resize(total);
 
-#pragma omp parallel for schedule(dynamic, 4)
+  skin.has_points = settings.surface_points;
+  skin.in_strata = true;
+  double rho_max = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(max : rho_max)
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
       const std::size_t c = g.index(i, j);
@@ -168,11 +171,14 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
           s.area = float(da * dt * dz);
           s.theta = float(theta);
           s.axial = float(axial);
+          s.label = assets.label[c];
+          rho_max = std::max(rho_max, p.rho);
+          if (!settings.surface_points) continue;
           s.position = assets.frame.toCartesian(p.rho, theta, axial).cast<float>();
           s.normal = normalAt(assets, st, theta).cast<float>();
-          s.label = assets.label[c];
         }
     }
+  skin.rho_max = rho_max;
   return skin;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -105,11 +106,20 @@ class Sweeper {
   }
 
  private:
+  // The two triangles of each quadrilateral between consecutive footprints.
+  // A sample's state depends only on its own hits, and every hit of one step
+  // has the same (t0, t1), a second hit in a step changing nothing: so what
+  // counts is the set of samples some triangle of the step covers, in any
+  // order. The two triangles of a quad are tested in one visit of the cells
+  // they overlap, and only the strata of each cell that the triangles' box
+  // can reach are visited (grid skins; their samples lie in their stratum):
+  // the same hits as testing every sample of every cell of each triangle's
+  // box (what this did until issue 15), at a third of the visits.
   void sweepBetween(double t0, double t1) {
     for (int m = 0; m < 2 * k_; ++m) {
       const std::size_t u = std::size_t(m), v = u + 1;
-      triangle(prev_[u], prev_[v], next_[v], t0, t1);
-      triangle(prev_[u], next_[v], next_[u], t0, t1);
+      Triangle tri[2] = {triangle(prev_[u], prev_[v], next_[v]), triangle(prev_[u], next_[v], next_[u])};
+      quad(tri, t0, t1);
     }
   }
 
@@ -123,31 +133,86 @@ class Sweeper {
     last_travel_[s] = t1;
   }
 
-  void triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, double t0, double t1) {
-    // Edge functions in (theta, z); the sign of the area decides the side.
+  // One triangle's inside test in (theta, z) and the cells it is tested in.
+  struct Triangle {
+    bool valid = false;
+    double sign = 1, eps = 0, th0 = 0, th1 = 0, z0 = 0, z1 = 0;
+    double ax = 0, ay = 0, bx = 0, by = 0, cx = 0, cy = 0;
+    double dx0 = 0, dy0 = 0, dx1 = 0, dy1 = 0, dx2 = 0, dy2 = 0;
+    int r0 = 0, r1 = -1, j0 = 0, j1 = -1;  // unwrapped rows, columns
+    // Edge functions; the sign of the area decides the side. The same
+    // doubles in the same order as written out with Eigen's x() and y().
+    bool inside(double x, double y) const {
+      const double e0 = sign * (dx0 * (y - ay) - dy0 * (x - ax));
+      const double e1 = sign * (dx1 * (y - by) - dy1 * (x - bx));
+      const double e2 = sign * (dx2 * (y - cy) - dy2 * (x - cx));
+      return (x >= th0) & (x <= th1) & (y >= z0) & (y <= z1) & (e0 >= eps) & (e1 >= eps) & (e2 >= eps);
+    }
+    bool covers(int r, int j) const { return valid && r >= r0 && r <= r1 && j >= j0 && j <= j1; }
+  };
+
+  Triangle triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) const {
+    Triangle t;
     const double area2 = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
     const double scale = std::max({std::abs(b.x() - a.x()), std::abs(c.x() - a.x()), 1e-300}) *
                          std::max({std::abs(b.y() - a.y()), std::abs(c.y() - a.y()), 1e-300});
-    if (!(std::abs(area2) > 1e-12 * scale)) return;
-    const double sign = area2 > 0 ? 1 : -1;
-    const double eps = -1e-12 * std::abs(area2);
-    const double th0 = std::min({a.x(), b.x(), c.x()}), th1 = std::max({a.x(), b.x(), c.x()});
-    const double z0 = std::min({a.y(), b.y(), c.y()}), z1 = std::max({a.y(), b.y(), c.y()});
-    const int j0 = std::max(0, int(std::floor((z0 - g_.z_min) / g_.dz)));
-    const int j1 = std::min(g_.j_max - 1, int(std::floor((z1 - g_.z_min) / g_.dz)));
-    if (j0 > j1) return;
-    const int r0 = int(std::floor((th0 - g_.theta_min) / g_.dtheta)), r1 = int(std::floor((th1 - g_.theta_min) / g_.dtheta));
+    if (!(std::abs(area2) > 1e-12 * scale)) return t;
+    t.sign = area2 > 0 ? 1 : -1;
+    t.eps = -1e-12 * std::abs(area2);
+    t.th0 = std::min({a.x(), b.x(), c.x()}), t.th1 = std::max({a.x(), b.x(), c.x()});
+    t.z0 = std::min({a.y(), b.y(), c.y()}), t.z1 = std::max({a.y(), b.y(), c.y()});
+    t.j0 = std::max(0, int(std::floor((t.z0 - g_.z_min) / g_.dz)));
+    t.j1 = std::min(g_.j_max - 1, int(std::floor((t.z1 - g_.z_min) / g_.dz)));
+    if (t.j0 > t.j1) return t;
+    t.r0 = int(std::floor((t.th0 - g_.theta_min) / g_.dtheta)), t.r1 = int(std::floor((t.th1 - g_.theta_min) / g_.dtheta));
+    t.ax = a.x(), t.ay = a.y(), t.bx = b.x(), t.by = b.y(), t.cx = c.x(), t.cy = c.y();
+    t.dx0 = t.bx - t.ax, t.dy0 = t.by - t.ay, t.dx1 = t.cx - t.bx, t.dy1 = t.cy - t.by;
+    t.dx2 = t.ax - t.cx, t.dy2 = t.ay - t.cy;
+    t.valid = true;
+    return t;
+  }
+
+  // The strata [lo, hi] of `n` strata of width `w` from `base` that hold a
+  // sample whose float coordinate can lie in [v0, v1]: widened by far more
+  // than a float's rounding of the coordinate (2^-24 of it).
+  static void strata(double v0, double v1, double base, double w, int n, int& lo, int& hi) {
+    const double margin = (std::max(std::abs(v0), std::abs(v1)) + 1) * 0x1p-20;
+    lo = std::max(0, int(std::floor((v0 - margin - base) / w)));
+    hi = std::min(n - 1, int(std::floor((v1 + margin - base) / w)));
+  }
+
+  void quad(const Triangle (&tri)[2], double t0, double t1) {
+    int r0 = INT_MAX, r1 = INT_MIN, j0 = INT_MAX, j1 = INT_MIN;
+    for (const Triangle& t : tri)
+      if (t.valid) r0 = std::min(r0, t.r0), r1 = std::max(r1, t.r1), j0 = std::min(j0, t.j0), j1 = std::max(j1, t.j1);
     for (int r = r0; r <= r1; ++r) {
       const int row = g_.wrapRow(r);
       const double offset = double(r - row) * g_.dtheta;
-      const std::size_t c0 = g_.index(row, j0), c1 = g_.index(row, j1) + 1;
-      for (std::size_t n = skin_.cell_begin[c0]; n < skin_.cell_begin[c1]; ++n) {
-        const double x = double(th_[n]) + offset, y = ax_[n];
-        if (x < th0 || x > th1 || y < z0 || y > z1) continue;
-        const double e0 = sign * ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()));
-        const double e1 = sign * ((c.x() - b.x()) * (y - b.y()) - (c.y() - b.y()) * (x - b.x()));
-        const double e2 = sign * ((a.x() - c.x()) * (y - c.y()) - (a.y() - c.y()) * (x - c.x()));
-        if (e0 >= eps && e1 >= eps && e2 >= eps) hit(n, t0, t1);
+      for (int j = j0; j <= j1; ++j) {
+        const bool use0 = tri[0].covers(r, j), use1 = tri[1].covers(r, j);
+        if (!use0 && !use1) continue;
+        const std::size_t c = g_.index(row, j);
+        const std::size_t begin = skin_.cell_begin[c], count = skin_.cell_begin[c + 1] - begin;
+        if (count == 0) continue;
+        int a0 = 0, a1 = 0, b0 = 0, b1 = int(count) - 1, n_axial = int(count);
+        if (skin_.in_strata) {  // sample a * n_axial + b in stratum (a, b)
+          const SkinSamples::Lattice l = skin_.lattice[c];
+          double th0 = INFINITY, th1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+          for (int k = 0; k < 2; ++k)
+            if (k == 0 ? use0 : use1)
+              th0 = std::min(th0, tri[k].th0), th1 = std::max(th1, tri[k].th1), z0 = std::min(z0, tri[k].z0),
+              z1 = std::max(z1, tri[k].z1);
+          // Sample coordinates are floats of the absolute theta; the box is unwrapped by `offset`.
+          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, g_.dtheta / l.n_theta, l.n_theta, a0, a1);
+          strata(z0, z1, g_.z_min + j * g_.dz, g_.dz / l.n_axial, l.n_axial, b0, b1);
+          n_axial = l.n_axial;
+        }
+        for (int a = a0; a <= a1; ++a)
+          for (int b = b0; b <= b1; ++b) {
+            const std::size_t n = begin + std::size_t(a) * std::size_t(n_axial) + std::size_t(b);
+            const double x = double(th_[n]) + offset, y = ax_[n];
+            if ((use0 && tri[0].inside(x, y)) | (use1 && tri[1].inside(x, y))) hit(n, t0, t1);
+          }
       }
     }
   }
@@ -167,8 +232,13 @@ class Sweeper {
 
 void checkWidth(const SkinSamples& skin, double width) {
   if (!(width > 0) || !std::isfinite(width)) throw InputError("--sensor-width", "must be a positive width in metres");
-  double rho_max = 0;
-  for (const SkinSample& s : skin.samples) rho_max = std::max(rho_max, skin.frame.toCylindrical(s.position.cast<double>()).rho);
+  // From the positions when the samples have them (the mesh's skin has no
+  // grid R), else the grid surface's R (the same up to the float rounding of
+  // a position, about 1e-7 of it).
+  double rho_max = skin.has_points ? 0 : skin.rho_max;
+  if (skin.has_points)
+    for (const SkinSample& s : skin.samples)
+      rho_max = std::max(rho_max, skin.frame.toCylindrical(s.position.cast<double>()).rho);
   const double length = skin.geometry.j_max * skin.geometry.dz;
   if (width >= M_PI * rho_max || width >= length)
     throw InputError("--sensor-width", std::to_string(width) + " m is wider than the aircraft (half its girth " +

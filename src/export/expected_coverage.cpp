@@ -10,6 +10,7 @@ ExpectedCoverage expectedSkinCoverage(const GridAssets& assets, const std::vecto
                                       double sensor_width, double spacing) {
   skin::SkinSamplingSettings ss;
   ss.spacing = spacing;
+  ss.surface_points = false;  // passes and areas only
   const skin::SkinSamples skin = skin::skinFromGrid(assets, ss);
   skin::SweepSettings sw;
   sw.sensor_width = sensor_width;

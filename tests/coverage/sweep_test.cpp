@@ -232,5 +232,70 @@ TEST(SweepCounter, RefusesWidthsThatCannotScan) {
   }
 }
 
+
+// The sweep visits only the strata of a grid skin's cells that a triangle's
+// box can reach (issue 15's speed-up): it must count exactly what testing
+// every sample of every cell under the triangle counts. Oracle: the same
+// skin with that layout hidden (in_strata false, the sweep then tests every
+// sample of each cell). A cone (sloped strata of varying size), a hatch,
+// arcs across the theta seam, turns in place, sensor always on.
+TEST(SweepCounter, VisitingOnlyTheStrataUnderTheFootprintCountsWhatEverySampleWould) {
+  const Radius r = [](double z) { return 1.0 + 0.15 * z; };
+  const Hatch h{-0.4, 0.1, 1.0, 1.6};
+  const GridAssets a = revolution(90, 24, 0.125, r, &h);
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 0.8, 2.2, 4.1, 60);     // across the seam at theta = pi
+  arc(poses, a, r, 1.3, 4.1, 2.6, 45);     // back, a turn in place between
+  arc(poses, a, r, 2.0, -1.0, 1.2, 50);    // over the hatch's side
+  for (int k = 0; k <= 20; ++k) poses.push_back(poseAt(a, r, 0.5, 0.3 + 2.4 * k / 20, 0, 1, true));  // along z
+  SweepSettings st;
+  st.sensor_width = kWidth;
+  st.always_on = true;
+  for (double spacing : {0.01, 0.03}) {
+    const SkinSamples skin = skinFromGrid(a, {spacing, 1});
+    ASSERT_TRUE(skin.in_strata);
+    SkinSamples all = skin;
+    all.in_strata = false;
+    const SweepResult fast = countPasses(skin, poses, st), every = countPasses(all, poses, st);
+    ASSERT_EQ(fast.passes.size(), every.passes.size());
+    std::size_t scanned = 0, differ = 0;
+    for (std::size_t n = 0; n < fast.passes.size(); ++n) {
+      scanned += every.passes[n] > 0;
+      differ += fast.passes[n] != every.passes[n];
+    }
+    EXPECT_EQ(differ, 0u) << spacing;
+    EXPECT_GT(scanned, skin.size() / 10) << spacing;  // the paths scan a good part of the skin
+    EXPECT_EQ(fast.sweeps, every.sweeps);
+  }
+}
+
+// Without surface points (plan.json's expected coverage) the samples have
+// the same parameters and areas, so the same passes, and R's maximum agrees
+// with the one from the positions.
+TEST(SweepCounter, SamplesWithoutSurfacePointsCountTheSamePasses) {
+  const Radius r = [](double z) { return 1.0 + 0.15 * z; };
+  const GridAssets a = revolution(90, 24, 0.125, r);
+  SkinSamplingSettings lean_settings{0.02, 3};
+  lean_settings.surface_points = false;
+  const SkinSamples full = skinFromGrid(a, {0.02, 3}), lean = skinFromGrid(a, lean_settings);
+  ASSERT_EQ(full.size(), lean.size());
+  ASSERT_FALSE(lean.has_points);
+  double rho_max = 0;
+  for (std::size_t n = 0; n < full.size(); ++n) {
+    ASSERT_EQ(full.samples[n].theta, lean.samples[n].theta);
+    ASSERT_EQ(full.samples[n].axial, lean.samples[n].axial);
+    ASSERT_EQ(full.samples[n].area, lean.samples[n].area);
+    ASSERT_EQ(full.samples[n].label, lean.samples[n].label);
+    rho_max = std::max(rho_max, a.frame.toCylindrical(full.samples[n].position.cast<double>()).rho);
+  }
+  EXPECT_NEAR(lean.rho_max, rho_max, 1e-6 * rho_max);
+  EXPECT_NEAR(lean.rho_max, r(24 * 0.125), 0.01);  // the wide end of the cone
+  std::vector<SensorPose> poses;
+  arc(poses, a, r, 1.5, -2, 2, 80);
+  SweepSettings st;
+  st.sensor_width = kWidth;
+  EXPECT_EQ(countPasses(full, poses, st).passes, countPasses(lean, poses, st).passes);
+}
+
 }  // namespace
 }  // namespace climbcover::skin

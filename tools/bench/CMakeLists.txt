@@ -15,3 +15,7 @@ target_link_libraries(bench_prepare PRIVATE climbcover_prepare climbcover_cloud 
 # Draws docs/img/performance.png (log-log time against cells) from a CSV.
 add_executable(bench_plot bench_plot.cpp)
 target_link_libraries(bench_plot PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+
+# Writing the plan folder (issue 15): each file's encoder and writePlan().
+add_executable(bench_write bench_write.cpp)
+target_link_libraries(bench_write PRIVATE climbcover_export climbcover_coverage benchmark::benchmark)

@@ -40,6 +40,11 @@ namespace climbcover::skin {
 struct SkinSamplingSettings {
   double spacing = 0.02;  // m: the largest side of a stratum on the skin (--spacing)
   std::uint64_t seed = 1;  // jitter; the same seed gives the same samples
+  // Each sample's position and normal (the patches, the mesh comparison,
+  // coverage.png). Counting passes and summing areas needs only theta,
+  // axial and area: without them sampling costs a third (plan.json's
+  // expected coverage, written by every `plan`; docs/performance.md).
+  bool surface_points = true;
 };
 
 struct SkinSample {
@@ -63,6 +68,11 @@ struct SkinSamples {
   CylFrame frame;
   LabelTable labels = LabelTable::paper();
   double spacing = 0;
+  bool has_points = true;  // samples carry position and normal (SkinSamplingSettings::surface_points)
+  // Sample a * n_axial + b of cell c lies in stratum (a, b) of lattice[c]
+  // (skinFromGrid; the sweep then visits only the strata under a footprint).
+  bool in_strata = false;
+  double rho_max = 0;      // the largest R of the grid's surface at a sample (skinFromGrid only)
   std::vector<SkinSample> samples;
   std::vector<std::uint32_t> cell_begin;  // geometry.cells() + 1 entries
   struct Lattice {
