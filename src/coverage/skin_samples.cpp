@@ -151,7 +151,7 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
   skin.has_points = settings.surface_points;
   skin.in_strata = true;
   double rho_max = 0;
-#pragma omp parallel for schedule(dynamic, 4) reduction(max : rho_max)
+#pragma omp parallel for schedule(dynamic, 4) reduction(max : rho_max) if (settings.parallel)
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
       const std::size_t c = g.index(i, j);

@@ -11,6 +11,7 @@ ExpectedCoverage expectedSkinCoverage(const GridAssets& assets, const std::vecto
   skin::SkinSamplingSettings ss;
   ss.spacing = spacing;
   ss.surface_points = false;  // passes and areas only
+  ss.parallel = false;        // writePlan runs this beside the other encoders
   const skin::SkinSamples skin = skin::skinFromGrid(assets, ss);
   skin::SweepSettings sw;
   sw.sensor_width = sensor_width;

@@ -1,5 +1,7 @@
 #include "climbcover/export/write_plan.hpp"
 
+#include <future>
+
 #include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/path_csv.hpp"
 #include "climbcover/export/path_ply.hpp"
@@ -20,8 +22,18 @@ const FolderKind& planFolderKind() {
 
 void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const Plan& plan,
                const PlanOutputOptions& options) {
-  // Encode first: a failure here leaves nothing behind.
+  // Encode first: a failure here leaves nothing behind. The expected skin
+  // coverage (plan.json) is the largest part and needs nothing the other
+  // files need, so it runs on a second thread while they are encoded: the
+  // same bytes, less wall time on a machine with a free core
+  // (docs/performance.md, "Writes"). future::get() rethrows its errors.
+  std::future<ExpectedCoverage> expected = std::async(std::launch::async, [&] {
+    return expectedSkinCoverage(assets, plan.waypoints, plan.sensor_width);
+  });
   const std::string csv = pathCsv(assets.geometry, plan);
+  const std::string png = planPng(assets, plan);
+  const std::string ply = pathPly(plan);
+  const std::string poses = posesCsv(assets, plan);
   PlanJsonOptions json_options;
   json_options.timings = options.timings;
   if (!options.assets_dir.empty()) {
@@ -32,11 +44,8 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
     json_options.assets_path = rel.empty() ? fs::absolute(options.assets_dir).generic_string() : rel.generic_string();
     json_options.assets_grid_sha256 = sha256FileHex(options.assets_dir / "grid.json");
   }
-  json_options.expected = expectedSkinCoverage(assets, plan.waypoints, plan.sensor_width);
+  json_options.expected = expected.get();
   const std::string json = planJsonText(assets.geometry, plan, json_options);
-  const std::string png = planPng(assets, plan);
-  const std::string ply = pathPly(plan);
-  const std::string poses = posesCsv(assets, plan);
   AtomicDir out(dir, planFolderKind());
   out.fill([&](const std::filesystem::path& tmp) {
     writeFile(tmp / kPathCsvFile, csv);

@@ -45,6 +45,9 @@ struct SkinSamplingSettings {
   // axial and area: without them sampling costs a third (plan.json's
   // expected coverage, written by every `plan`; docs/performance.md).
   bool surface_points = true;
+  // false: on the calling thread (plan.json's expected coverage runs beside
+  // the other encoders, and OpenMP's team would only compete with them).
+  bool parallel = true;
 };
 
 struct SkinSample {
