@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <stdio.h>  // renameat2
 #include <unistd.h>
 
@@ -63,19 +64,38 @@ bool isKindFile(const FolderKind& kind, const std::string& name) {
   return std::find(kind.files.begin(), kind.files.end(), name) != kind.files.end();
 }
 
-// Existing::update: copies of everything in `from` but kind.files. Copies,
-// not hard links: the old folder is deleted after the exchange, and a link
-// would let an edit of the old copy in the meantime change the new one.
-void carryOver(const fs::path& from, const fs::path& to, const FolderKind& kind) {
+// Existing::update: everything in `from` but kind.files, into the new
+// folder. Regular files are hard-linked (their names returned): the same
+// inode, so nothing is copied and nothing new needs syncing; the new folder
+// holds exactly the bytes the old one held, as durable as they were there
+// (climbcover synced them when it wrote them), and the old folder, deleted
+// after the exchange, takes no data with it. Before issue 15 these were
+// copies, and commit made each copy durable again: for `track`, 2.6 MB of
+// plan files written and waited for (docs/performance.md, "Writes"). A
+// writer that edits the old file in place before the commit changes the
+// new one too; an editor that saves by rename does not. Folders, symbolic
+// links and filesystems without hard links are copied (and synced).
+std::vector<std::string> carryOver(const fs::path& from, const fs::path& to, const FolderKind& kind) {
+  std::vector<std::string> linked;
   std::error_code ec;
   for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path f = it->path();
-    if (isKindFile(kind, f.filename().string())) continue;
+    const std::string name = f.filename().string();
+    if (isKindFile(kind, name)) continue;
     std::error_code cec;
+    if (it->is_regular_file(cec) && !it->is_symlink(cec)) {
+      fs::create_hard_link(f, to / f.filename(), cec);
+      if (!cec) {
+        linked.push_back(name);
+        continue;
+      }
+    }
+    cec.clear();
     fs::copy(f, to / f.filename(), fs::copy_options::recursive | fs::copy_options::copy_symlinks, cec);
     if (cec) throw InputError(f.string(), "cannot carry it over into the new folder: " + cec.message());
   }
   if (ec) throw InputError(from.string(), "cannot list the existing folder: " + ec.message());
+  return linked;
 }
 
 void syncPath(const fs::path& p, int flags) {
@@ -94,11 +114,15 @@ void syncPath(const fs::path& p, int flags) {
 // One fsync per file as it was written cost one journal commit each, 20-100
 // ms for a plan folder on these VMs; started together, the first wait
 // commits them all (docs/performance.md, "Writes").
-void syncTree(const fs::path& dir) {
+// `linked`: names in `dir` hard-linked from the previous folder (carryOver),
+// whose data is not new.
+void syncTree(const fs::path& dir, const std::vector<std::string>& linked) {
   std::vector<int> fds;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code tec;
+    if (it.depth() == 0 && std::find(linked.begin(), linked.end(), it->path().filename().string()) != linked.end())
+      continue;
     if (!it->is_regular_file(tec) && !it->is_directory(tec)) continue;
     const bool is_dir = it->is_directory(tec);
     const int fd = ::open(it->path().c_str(), O_RDONLY | O_CLOEXEC | (is_dir ? O_DIRECTORY : 0));
@@ -158,7 +182,7 @@ AtomicDir::AtomicDir(const fs::path& target, const FolderKind& kind, Existing ex
                                            (ec ? ec.message() : std::string("folder exists")));
   if (existing == Existing::update && fs::is_directory(target_, ec)) {
     try {
-      carryOver(target_, tmp_, kind);
+      linked_ = carryOver(target_, tmp_, kind);
     } catch (...) {
       fs::remove_all(tmp_, ec);  // no destructor runs for a throwing constructor
       throw;
@@ -188,7 +212,7 @@ void AtomicDir::fill(const std::function<void(const fs::path&)>& write) {
 void AtomicDir::commit() {
   std::error_code ec;
   try {
-    syncTree(tmp_);
+    syncTree(tmp_, linked_);
   } catch (const InputError&) {
     throw InputError(target_.string(), "write failed: the disk did not accept the new files");
   }
@@ -224,6 +248,11 @@ void AtomicDir::commit() {
 
 namespace {
 void writeFileImpl(const fs::path& file, const std::string& data, bool sync) {
+  // A name carried over by hard link (AtomicDir, Existing::update) shares its
+  // bytes with the previous folder: truncating it would change that folder
+  // before the commit. A new file in its place leaves the old one whole.
+  struct stat st;
+  if (::lstat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink > 1) ::unlink(file.c_str());
   int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(file.string(), std::string("cannot open for writing: ") + std::strerror(errno));
   const char* p = data.data();

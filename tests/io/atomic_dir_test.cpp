@@ -215,6 +215,38 @@ TEST(AtomicDir, UpdateCarriesOverEverythingButTheRewrittenFiles) {
   EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
 }
 
+// Carried-over files are hard links to the old folder's (nothing copied or
+// synced again, issue 15). A writer that rewrites such a name must not
+// reach into the old folder: until the commit it stays as it was, and an
+// abandoned update leaves it whole.
+TEST(AtomicDir, UpdateLinksCarriedFilesAndRewritingOneLeavesTheOldFolderWhole) {
+  TempDir t;
+  fs::create_directories(t / "out");
+  io::writeFile(t / "out" / "notes.txt", "the user's");
+  io::writeFile(t / "out" / "log.txt", "old log");
+  const io::FolderKind kind{"a test folder", {"a.txt"}};
+  {
+    io::AtomicDir d(t / "out", kind, io::Existing::update);
+    EXPECT_TRUE(fs::equivalent(d.path() / "notes.txt", t / "out" / "notes.txt"));  // the same inode
+    io::writeFile(d.path() / "log.txt", "new log");  // not the writer's name, but written anyway
+    EXPECT_EQ(io::readFile(t / "out" / "log.txt"), "old log");
+    EXPECT_EQ(io::readFile(d.path() / "log.txt"), "new log");
+    // no commit: abandoned
+  }
+  EXPECT_EQ(io::readFile(t / "out" / "log.txt"), "old log");
+  EXPECT_EQ(io::readFile(t / "out" / "notes.txt"), "the user's");
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
+  {
+    io::AtomicDir d(t / "out", kind, io::Existing::update);
+    io::writeFile(d.path() / "a.txt", "new a");
+    d.commit();
+  }
+  EXPECT_EQ(io::readFile(t / "out" / "a.txt"), "new a");
+  EXPECT_EQ(io::readFile(t / "out" / "notes.txt"), "the user's");
+  EXPECT_EQ(fs::hard_link_count(t / "out" / "notes.txt"), 1u);  // the old folder's link is gone with it
+  EXPECT_EQ(entries(t.path()), std::vector<std::string>{"out"});
+}
+
 TEST(WriteFile, ReportsAFullDiskNamingTheFile) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "/dev/full not available";
   expectInputError([] { io::writeFile("/dev/full", std::string(1 << 16, 'x')); }, {"/dev/full", "write failed"});

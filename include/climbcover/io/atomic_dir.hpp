@@ -20,7 +20,8 @@ struct FolderKind {
 // What commit() does with an existing target.
 enum class Existing {
   replace,  // the new folder replaces it whole; refused if it holds a name not in kind.files
-  update,   // everything in it but kind.files is carried over (track adding track.csv to a plan)
+  update,   // everything in it but kind.files is carried over (track adding track.csv to a plan):
+            // files hard-linked (the same bytes, already durable), folders copied
 };
 
 class AtomicDir {
@@ -29,7 +30,7 @@ class AtomicDir {
   // such leftovers of killed runs (their process no longer exists). Throws
   // InputError when the parent folder cannot be created or written, or
   // (Existing::replace) when `target` holds something `kind` does not.
-  // Existing::update copies the rest of `target` into path() at once.
+  // Existing::update links or copies the rest of `target` into path() at once.
   AtomicDir(const std::filesystem::path& target, const FolderKind& kind, Existing existing = Existing::replace);
 
   // The replace check alone, for commands to run before their long work:
@@ -57,6 +58,7 @@ class AtomicDir {
 
  private:
   std::filesystem::path target_, tmp_;
+  std::vector<std::string> linked_;  // carried over by hard link: not synced again
   bool committed_ = false;
 };
 
