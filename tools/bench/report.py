@@ -460,6 +460,25 @@ if cli_rows:
             P(f"| {st} | {fmt_ms(pf)} | {fmt_ms(nf)} | {fmt_ms(w)} | {ratio} |")
         P("")
 
+# ---------------------------------------------------------------- plan folder writers (issue 15)
+bw = load_bench(f"{out}/bench_write.json")
+if bw:
+    P("## Writing the plan folder (`bench_write`, x1, warm)\n")
+    P("What `plan` spends after planning, each part alone in a loop on the paper-size example (default "
+      "settings): milliseconds, median [min–max] of the repetitions, wall and CPU of the benchmark thread "
+      "(the expected coverage runs on a second thread inside `writePlan`, whose CPU is not in its column).\n")
+    P("| part | bytes | wall | CPU |")
+    P("|---|---|---|---|")
+    for name in ["write/path.csv", "write/poses.csv", "write/path.ply", "write/plan.png", "write/expected_coverage",
+                 "write/expected_coverage/skin", "write/expected_coverage/sweep", "write/writePlan"]:
+        runs = bw.get(name, [])
+        if not runs:
+            continue
+        b = runs[0].get("bytes")
+        P(f"| `{name[6:]}` | {f'{b / 1000:.0f} kB' if b else '–'} | {fmt_ms(spread([r['ms'] for r in runs]))} | "
+          f"{fmt_ms(spread([r['cpu_ms'] for r in runs]))} |")
+    P("")
+
 # ---------------------------------------------------------------- analysis (hand-written, profile based)
 notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "analysis.md")
 if os.path.exists(notes):
