@@ -419,6 +419,9 @@ cli_rows = [c for c in cli_rows if c[3]]
 if cli_rows:
     prev_rev = open(f"{out}/cli/prev-rev.txt").read().strip() if os.path.exists(f"{out}/cli/prev-rev.txt") else "?"
     P("## Command line, as a user runs it (issue 15)\n")
+    P("The issue's table in one run: `tools/bench/run --cli-only` (about 3 min once the previous release's "
+      "objects are in ccache; the first build of it takes longer), which writes this section to "
+      "`out/bench/performance.md`; a full `tools/bench/run` regenerates it here.\n")
     P(f"`hyperfine -N` of each command (10 runs after 2 warm-ups; 3 after 1 for render, densify and prepare) on the example at paper size (x1), this build "
       f"(`new`) against the previous release (`{prev_rev}`, built in the same run into `out/bench/prev`), "
       "each in its own scratch copy of the assets. Wall time in ms, median [min–max] of the runs; "
