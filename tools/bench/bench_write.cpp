@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     skin::SkinSamplingSettings ss;
     ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
     ss.surface_points = false;
+    ss.parallel = false;
     for (auto _ : s) benchmark::DoNotOptimize(skin::skinFromGrid(a, ss).samples.data());
   });
   benchmark::RegisterBenchmark("write/expected_coverage/sweep", [&](benchmark::State& s) {
@@ -94,6 +95,26 @@ int main(int argc, char** argv) {
     ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
     ss.surface_points = false;
     const skin::SkinSamples skin = skin::skinFromGrid(a, ss);
+    const auto poses = skin::posesFromWaypoints(a, p.waypoints);
+    skin::SweepSettings sw;
+    sw.sensor_width = p.sensor_width;
+    for (auto _ : s) benchmark::DoNotOptimize(skin::countPasses(skin, poses, sw).passes.data());
+  });
+  // The same two parts as before issue 15's second session, for a same-run
+  // ratio: samples with positions and normals, and the sweep testing every
+  // sample of the cells under each triangle (in_strata off).
+  benchmark::RegisterBenchmark("write/expected_coverage/skin_with_points", [&](benchmark::State& s) {
+    skin::SkinSamplingSettings ss;
+    ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
+    ss.parallel = false;
+    for (auto _ : s) benchmark::DoNotOptimize(skin::skinFromGrid(a, ss).samples.data());
+  });
+  benchmark::RegisterBenchmark("write/expected_coverage/sweep_every_sample", [&](benchmark::State& s) {
+    skin::SkinSamplingSettings ss;
+    ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
+    ss.surface_points = false;
+    skin::SkinSamples skin = skin::skinFromGrid(a, ss);
+    skin.in_strata = false;
     const auto poses = skin::posesFromWaypoints(a, p.waypoints);
     skin::SweepSettings sw;
     sw.sensor_width = p.sensor_width;

@@ -469,11 +469,15 @@ if bw:
     P("## Writing the plan folder (`bench_write`, x1, warm)\n")
     P("What `plan` spends after planning, each part alone in a loop on the paper-size example (default "
       "settings): milliseconds, median [min–max] of the repetitions, wall and CPU of the benchmark thread "
-      "(the expected coverage runs on a second thread inside `writePlan`, whose CPU is not in its column).\n")
+      "(the expected coverage runs on a second thread inside `writePlan`, whose CPU is not in its column). "
+      "`skin_with_points` and `sweep_every_sample` are the expected coverage's two parts as they were before "
+      "issue 15's second session (positions and normals sampled; every sample of each cell under a triangle "
+      "tested), measured in the same run.\n")
     P("| part | bytes | wall | CPU |")
     P("|---|---|---|---|")
     for name in ["write/path.csv", "write/poses.csv", "write/path.ply", "write/plan.png", "write/expected_coverage",
-                 "write/expected_coverage/skin", "write/expected_coverage/sweep", "write/writePlan"]:
+                 "write/expected_coverage/skin", "write/expected_coverage/skin_with_points",
+                 "write/expected_coverage/sweep", "write/expected_coverage/sweep_every_sample", "write/writePlan"]:
         runs = bw.get(name, [])
         if not runs:
             continue
