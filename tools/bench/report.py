@@ -419,6 +419,9 @@ cli_rows = [c for c in cli_rows if c[3]]
 if cli_rows:
     prev_rev = open(f"{out}/cli/prev-rev.txt").read().strip() if os.path.exists(f"{out}/cli/prev-rev.txt") else "?"
     P("## Command line, as a user runs it (issue 15)\n")
+    P("The issue's table in one run: `tools/bench/run --cli-only` (about 3 min once the previous release's "
+      "objects are in ccache; the first build of it takes longer), which writes this section to "
+      "`out/bench/performance.md`; a full `tools/bench/run` regenerates it here.\n")
     P(f"`hyperfine -N` of each command (10 runs after 2 warm-ups; 3 after 1 for render, densify and prepare) on the example at paper size (x1), this build "
       f"(`new`) against the previous release (`{prev_rev}`, built in the same run into `out/bench/prev`), "
       "each in its own scratch copy of the assets. Wall time in ms, median [min–max] of the runs; "
@@ -459,6 +462,29 @@ if cli_rows:
             ratio = f"{med(nf) / med(w):.1f}×" if nf and w else "–"
             P(f"| {st} | {fmt_ms(pf)} | {fmt_ms(nf)} | {fmt_ms(w)} | {ratio} |")
         P("")
+
+# ---------------------------------------------------------------- plan folder writers (issue 15)
+bw = load_bench(f"{out}/bench_write.json")
+if bw:
+    P("## Writing the plan folder (`bench_write`, x1, warm)\n")
+    P("What `plan` spends after planning, each part alone in a loop on the paper-size example (default "
+      "settings): milliseconds, median [min–max] of the repetitions, wall and CPU of the benchmark thread "
+      "(the expected coverage runs on a second thread inside `writePlan`, whose CPU is not in its column). "
+      "`skin_with_points` and `sweep_every_sample` are the expected coverage's two parts as they were before "
+      "issue 15's second session (positions and normals sampled; every sample of each cell under a triangle "
+      "tested), measured in the same run.\n")
+    P("| part | bytes | wall | CPU |")
+    P("|---|---|---|---|")
+    for name in ["write/path.csv", "write/poses.csv", "write/path.ply", "write/plan.png", "write/expected_coverage",
+                 "write/expected_coverage/skin", "write/expected_coverage/skin_with_points",
+                 "write/expected_coverage/sweep", "write/expected_coverage/sweep_every_sample", "write/writePlan"]:
+        runs = bw.get(name, [])
+        if not runs:
+            continue
+        b = runs[0].get("bytes")
+        P(f"| `{name[6:]}` | {f'{b / 1000:.0f} kB' if b else '–'} | {fmt_ms(spread([r['ms'] for r in runs]))} | "
+          f"{fmt_ms(spread([r['cpu_ms'] for r in runs]))} |")
+    P("")
 
 # ---------------------------------------------------------------- analysis (hand-written, profile based)
 notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "analysis.md")
