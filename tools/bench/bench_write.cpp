@@ -90,16 +90,22 @@ int main(int argc, char** argv) {
     ss.parallel = false;
     for (auto _ : s) benchmark::DoNotOptimize(skin::skinFromGrid(a, ss).samples.data());
   });
-  benchmark::RegisterBenchmark("write/expected_coverage/sweep", [&](benchmark::State& s) {
-    skin::SkinSamplingSettings ss;
-    ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
-    ss.surface_points = false;
-    const skin::SkinSamples skin = skin::skinFromGrid(a, ss);
-    const auto poses = skin::posesFromWaypoints(a, p.waypoints);
-    skin::SweepSettings sw;
-    sw.sensor_width = p.sensor_width;
-    for (auto _ : s) benchmark::DoNotOptimize(skin::countPasses(skin, poses, sw).passes.data());
-  });
+  // The sweep over lean samples; in_strata off tests every sample of the
+  // cells under each triangle (the form before issue 15's second session).
+  const auto sweep = [&](bool in_strata) {
+    return [&, in_strata](benchmark::State& s) {
+      skin::SkinSamplingSettings ss;
+      ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
+      ss.surface_points = false;
+      skin::SkinSamples skin = skin::skinFromGrid(a, ss);
+      skin.in_strata = in_strata;
+      const auto poses = skin::posesFromWaypoints(a, p.waypoints);
+      skin::SweepSettings sw;
+      sw.sensor_width = p.sensor_width;
+      for (auto _ : s) benchmark::DoNotOptimize(skin::countPasses(skin, poses, sw).passes.data());
+    };
+  };
+  benchmark::RegisterBenchmark("write/expected_coverage/sweep", sweep(true));
   // The same two parts as before issue 15's second session, for a same-run
   // ratio: samples with positions and normals, and the sweep testing every
   // sample of the cells under each triangle (in_strata off).
@@ -109,17 +115,7 @@ int main(int argc, char** argv) {
     ss.parallel = false;
     for (auto _ : s) benchmark::DoNotOptimize(skin::skinFromGrid(a, ss).samples.data());
   });
-  benchmark::RegisterBenchmark("write/expected_coverage/sweep_every_sample", [&](benchmark::State& s) {
-    skin::SkinSamplingSettings ss;
-    ss.spacing = io::ExpectedCoverage{}.sample_spacing_m;
-    ss.surface_points = false;
-    skin::SkinSamples skin = skin::skinFromGrid(a, ss);
-    skin.in_strata = false;
-    const auto poses = skin::posesFromWaypoints(a, p.waypoints);
-    skin::SweepSettings sw;
-    sw.sensor_width = p.sensor_width;
-    for (auto _ : s) benchmark::DoNotOptimize(skin::countPasses(skin, poses, sw).passes.data());
-  });
+  benchmark::RegisterBenchmark("write/expected_coverage/sweep_every_sample", sweep(false));
   benchmark::RegisterBenchmark("write/writePlan", [&](benchmark::State& s) {
     io::PlanOutputOptions po;
     po.assets_dir = data / "assets-x1";
