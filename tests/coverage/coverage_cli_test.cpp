@@ -71,7 +71,11 @@ TEST(CoverageCli, MeasuresOnTheMeshAndTheGridDeterministically) {
   for (const char* k : {"1", "2", "3", "4+"}) by += on["scanned_m2_by_passes"][k].get<double>();
   EXPECT_NEAR(by, skin, 1e-4 * skin);
   EXPECT_LE(on["scanned_m2"].get<double>(), j["sensor_always_on"]["scanned_m2"].get<double>());
-  EXPECT_GT(on["scanned_percent"].get<double>(), 80);
+  // The default plan scans nearly all of the skin about once (issue 13):
+  // 98.2 % and 1.34 passes on this coarse grid (99.9 % and 1.33 at the
+  // paper's, docs/spacing.md); the paper's spacing scans it 3.3 times.
+  EXPECT_GE(on["scanned_percent"].get<double>(), 97.5);
+  EXPECT_LT(on["mean_passes"].get<double>(), 1.5);
   double previous = 1e300;
   for (const auto& p : on["patches"]) {  // largest first
     EXPECT_LE(p["area_m2"].get<double>(), previous);
