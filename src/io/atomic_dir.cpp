@@ -171,10 +171,9 @@ void checkWritable(const fs::path& target) {
                                           (ec ? ec.message() : std::string("folder exists")));
   fs::remove(probe, ec);
 }
-}  // namespace
 
-void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind) {
-  checkWritable(normalTarget(target));
+// Replace: refused when the target holds a name `kind` does not write.
+void checkOnlyKindFiles(const fs::path& target, const FolderKind& kind) {
   std::error_code ec;
   if (!fs::is_directory(target, ec)) return;
   std::vector<std::string> foreign;
@@ -190,10 +189,17 @@ void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind)
                                         "; the output folder is replaced whole, so name a new or empty folder, or one "
                                         "climbcover wrote");
 }
+}  // namespace
+
+void AtomicDir::checkReplaceable(const fs::path& target, const FolderKind& kind) {
+  checkWritable(normalTarget(target));
+  checkOnlyKindFiles(target, kind);
+}
 
 AtomicDir::AtomicDir(const fs::path& target, const FolderKind& kind, Existing existing)
     : target_(normalTarget(target)) {
-  if (existing == Existing::replace) checkReplaceable(target_, kind);
+  // No probe here: making the temporary folder below is the writability test.
+  if (existing == Existing::replace) checkOnlyKindFiles(target_, kind);
   std::error_code ec;
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
