@@ -1,5 +1,11 @@
 # Developer programs: the example aircraft generator and the benchmarks.
-foreach(sub example bench check-surface fuzzers)
+# check_surface is a replication tool no test runs: the instrumented build
+# (tools/test --sanitize) skips it, 53 s of its compile time.
+set(tool_dirs example bench fuzzers)
+if(NOT CLIMBCOVER_SANITIZE)
+  list(APPEND tool_dirs check-surface)
+endif()
+foreach(sub ${tool_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

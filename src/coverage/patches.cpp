@@ -1,5 +1,7 @@
 #include "climbcover/coverage/patches.hpp"
 
+#include "climbcover/core/union_find.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,20 +11,6 @@
 
 namespace climbcover::skin {
 namespace {
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smaller index is the root: deterministic
-  }
-};
 
 // Per cell, the distance (m, along cell centres, 8-neighbour Dijkstra) to the
 // nearest obstacle cell and that cell's label.
@@ -117,20 +105,20 @@ std::vector<UnscannedPatch> unscannedPatches(const SkinSamples& skin, const std:
             const int na = std::clamp(int(std::floor(u * nl.n_theta)), 0, nl.n_theta - 1);
             const int nb = std::clamp(int(std::floor(v * nl.n_axial)), 0, nl.n_axial - 1);
             const std::uint32_t t = first[nc] + std::uint32_t(na * nl.n_axial + nb);
-            if (open[t]) uf.join(s, t);
+            if (open[t]) uf.unite(s, t);
             // A stratum that is wider than its neighbour's touches several of them.
             if (da == 1 && db == 0 && nl.n_axial > l.n_axial) {
               const double v0 = double(b) / l.n_axial, v1 = double(b + 1) / l.n_axial;
               for (int k = int(std::floor(v0 * nl.n_axial)); k < nl.n_axial && k < std::ceil(v1 * nl.n_axial); ++k) {
                 const std::uint32_t tk = first[nc] + std::uint32_t(na * nl.n_axial + k);
-                if (open[tk]) uf.join(s, tk);
+                if (open[tk]) uf.unite(s, tk);
               }
             }
             if (da == 0 && db == 1 && nl.n_theta > l.n_theta) {
               const double u0 = double(a) / l.n_theta, u1 = double(a + 1) / l.n_theta;
               for (int k = int(std::floor(u0 * nl.n_theta)); k < nl.n_theta && k < std::ceil(u1 * nl.n_theta); ++k) {
                 const std::uint32_t tk = first[nc] + std::uint32_t(k * nl.n_axial + nb);
-                if (open[tk]) uf.join(s, tk);
+                if (open[tk]) uf.unite(s, tk);
               }
             }
           }

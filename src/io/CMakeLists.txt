@@ -17,6 +17,10 @@ target_link_libraries(climbcover_io PUBLIC climbcover_core climbcover_image_code
 add_library(climbcover_image_codec STATIC image_codec.cpp)
 target_link_libraries(climbcover_image_codec PUBLIC climbcover_core opencv_core PRIVATE PNG::PNG TIFF::TIFF)
 target_link_libraries(climbcover_io PUBLIC ${CMAKE_DL_LIBS})
+# Both are linked into the plugins (climbcover-cloud.so): position-independent
+# code, as core is. Without it, instrumented objects (ASan's globals) cannot be
+# linked into a shared object; uninstrumented ones happened to link.
+set_target_properties(climbcover_io climbcover_image_codec PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Test executables live in build/tests/...: they find the plugins of their
 # own build here (io/plugin.hpp, pluginSearchPath).
 set_source_files_properties(plugin.cpp PROPERTIES COMPILE_DEFINITIONS CLIMBCOVER_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}")

@@ -16,6 +16,7 @@
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/io/image_codec.hpp"
+#include "cell_text.hpp"
 #include "image_probe.hpp"
 
 namespace fs = std::filesystem;
@@ -31,13 +32,8 @@ std::string pngBytes(const cv::Mat& m, const char* what) {
   }
 }
 
-std::string rgbText(const Rgb& c) {
-  return "(" + std::to_string(int(c[0])) + ", " + std::to_string(int(c[1])) + ", " + std::to_string(int(c[2])) + ")";
-}
-
-std::string pixelText(int row, int col) {
-  return "(row " + std::to_string(row) + ", column " + std::to_string(col) + ")";
-}
+using detail::cellText;
+using detail::rgbText;
 
 // One decoded pixel: its RGB and whether alpha is 0.
 struct Pixel {
@@ -63,7 +59,7 @@ std::vector<Pixel> toPixels(const cv::Mat& m, const std::string& source) {
           // An 8-bit value v saved at 16 bits is v * 257; anything else is a
           // colour no label has, and rounding it would be a silent guess.
           if (v % 257 != 0)
-            throw InputError(source, "is a 16-bit PNG whose sample " + std::to_string(v) + " at " + pixelText(r, c) +
+            throw InputError(source, "is a 16-bit PNG whose sample " + std::to_string(v) + " at " + cellText(r, c) +
                                          " is not an 8-bit value (v * 257); save it as 8-bit RGB");
           v /= 257;
         }
@@ -217,7 +213,7 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
       continue;
     }
     if (unknown++ < 3)
-      first += std::string(unknown == 1 ? "" : ", ") + pixelText(int(k / w), int(k % w)) + " RGB " + rgbText(px[k].rgb);
+      first += std::string(unknown == 1 ? "" : ", ") + cellText(int(k / w), int(k % w)) + " RGB " + rgbText(px[k].rgb);
   }
   if (unknown)
     throw InputError(source, std::to_string(unknown) + (unknown == 1 ? " pixel has" : " pixels have") +
@@ -264,7 +260,7 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
   if (bad) {
     const CellIndex c = g.cell(first_bad);
     throw InputError(source, std::to_string(bad) + " cell(s) painted with a traversable label where there is no surface"
-                                 " (no radius); first at cell " + pixelText(c.i, c.j) + ", painted '" +
+                                 " (no radius); first at cell " + cellText(c.i, c.j) + ", painted '" +
                                  cur.labels.name(out.label[first_bad]) + "'");
   }
   return out;

@@ -23,6 +23,7 @@
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/image_codec.hpp"
+#include "cell_text.hpp"
 #include "image_probe.hpp"
 
 namespace climbcover::io {
@@ -77,13 +78,11 @@ cv::Mat decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int cha
   return m;
 }
 
-std::string rgbText(const Rgb& c) {
-  return "(" + std::to_string(int(c[0])) + ", " + std::to_string(int(c[1])) + ", " + std::to_string(int(c[2])) + ")";
-}
+using detail::rgbText;
 
 std::string cellText(const GridGeometry& g, std::size_t idx) {
   const CellIndex c = g.cell(idx);
-  return "(row " + std::to_string(c.i) + ", column " + std::to_string(c.j) + ")";
+  return detail::cellText(int(c.i), int(c.j));
 }
 
 // "<source>: N <kind> cells <problem>; first at (row i, column j)<detail>"

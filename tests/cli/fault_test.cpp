@@ -25,14 +25,22 @@ std::vector<std::string> prepareArgs(const fs::path& out, const std::string& dz 
 }
 
 // The grid of the kill tests, which run a command about 22 times: the
-// paper's at full speed; twice as coarse under the sanitizers, where the
-// writes they interrupt are the same code, only fewer cells (about 600 s
-// of a CI run at the paper's grid).
+// paper's at full speed; twice as coarse in both directions under the
+// sanitizers, where the writes they interrupt are the same code, only fewer
+// cells and points. The angle matters most: the densified cloud's spacing
+// follows rho_max * dtheta, and at 3.6 degrees a prepare under ASan+UBSan
+// cost about 20 s of CPU (412 s for the assets test, of its 600 s timeout).
 #ifdef CLIMBCOVER_SANITIZED
-const std::string kKillDz = "0.48", kKillOldDz = "0.6";
+const std::string kKillDz = "0.48", kKillOldDz = "0.6", kKillDtheta = "7.2";
 #else
-const std::string kKillDz = "0.24", kKillOldDz = "0.3";
+const std::string kKillDz = "0.24", kKillOldDz = "0.3", kKillDtheta = "3.6";
 #endif
+
+std::vector<std::string> killPrepareArgs(const fs::path& out, const std::string& dz) {
+  auto args = prepareArgs(out, dz);
+  args.insert(args.end() - 3, {"--dtheta-deg", kKillDtheta});
+  return args;
+}
 
 // Files in the first temporary sibling of `name`, or -1 when there is none.
 int tempFiles(const fs::path& dir, const std::string& name) {
@@ -217,13 +225,13 @@ TEST(Fault, FileSizeLimitActsLikeAFullDisk) {
 TEST(Fault, SigkillWhileWritingAssetsKeepsTheOldAssets) {
   Scratch s;
   const fs::path out = s / "out";  // holds only the output and its siblings
-  const auto args = prepareArgs(out / "assets", kKillDz);
+  const auto args = killPrepareArgs(out / "assets", kKillDz);
   ASSERT_EQ(runCli(args, s / "c").status, 0);
   const Snapshot after = snapshot(out / "assets");
-  ASSERT_EQ(runCli(prepareArgs(out / "assets", kKillOldDz), s / "c").status, 0);
+  ASSERT_EQ(runCli(killPrepareArgs(out / "assets", kKillOldDz), s / "c").status, 0);
   const Snapshot before = snapshot(out / "assets");
   const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(runCli(prepareArgs(s / "timing", kKillDz), s / "c").status, 0);
+  ASSERT_EQ(runCli(killPrepareArgs(s / "timing", kKillDz), s / "c").status, 0);
   const auto full = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
   fs::remove_all(s / "timing");
   killDuringWrites(s, args, out, "assets", before, after, full);
@@ -231,7 +239,7 @@ TEST(Fault, SigkillWhileWritingAssetsKeepsTheOldAssets) {
 
 TEST(Fault, SigkillWhileWritingAPlanKeepsTheOldPlan) {
   Scratch s;
-  ASSERT_EQ(runCli(prepareArgs(s / "assets", kKillDz), s / "c").status, 0);
+  ASSERT_EQ(runCli(killPrepareArgs(s / "assets", kKillDz), s / "c").status, 0);
   const fs::path out = s / "out";
   const std::vector<std::string> args{"plan", (s / "assets").string(), "-q", "-o", (out / "plan").string()};
   ASSERT_EQ(runCli(args, s / "c").status, 0);

@@ -13,7 +13,7 @@ using namespace climbcover;
 
 namespace {
 
-constexpr double kR = 2.0;
+constexpr double kCylR = 2.0;
 constexpr int kFacets = 48;
 
 void addPart(LabelledMesh& m, const std::string& name, LabelId label) {
@@ -42,7 +42,7 @@ LabelledMesh cylinderWithBoxWing() {
   addPart(m, "skin", label::kFuselage);
   for (int k = 0; k < kFacets; ++k) {
     const double a0 = 2 * M_PI * k / kFacets, a1 = 2 * M_PI * (k + 1) / kFacets;
-    const Eigen::Vector3d p0(0, kR * std::cos(a0), kR * std::sin(a0)), p1(0, kR * std::cos(a1), kR * std::sin(a1));
+    const Eigen::Vector3d p0(0, kCylR * std::cos(a0), kCylR * std::sin(a0)), p1(0, kCylR * std::cos(a1), kCylR * std::sin(a1));
     quad(m, p0, p0 + Eigen::Vector3d(10, 0, 0), p1 + Eigen::Vector3d(10, 0, 0), p1);
   }
   addPart(m, "wing", label::kWing);
@@ -65,12 +65,12 @@ TEST(SurfaceExact, SkinOnTheFacetsAndTheWingRootClosedAndFilled) {
   UnfoldSettings s;
   const GridGeometry g = makeGeometry(s, 0.0, 10.0);
   const PackedSamples hits = castCellRays(mesh, frame, g);
-  const double tol = attachTolerance(s, g, kR);
+  const double tol = attachTolerance(s, g, kCylR);
   const UnfoldResult u = unfoldSamples(hits, frame, g, LabelTable::paper(), s, tol);
   const GridAssets& a = u.grid;
 
-  const double mz = 1.5 * g.dz, my = 1.5 * kR * g.dtheta;  // a cell and a half from the outline
-  const double facet_r = kR * std::cos(M_PI / kFacets);
+  const double mz = 1.5 * g.dz, my = 1.5 * kCylR * g.dtheta;  // a cell and a half from the outline
+  const double facet_r = kCylR * std::cos(M_PI / kFacets);
   std::size_t inside = 0, outside = 0;
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {

@@ -13,7 +13,7 @@ using namespace climbcover;
 
 namespace {
 
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
+const float kNoRadius = std::numeric_limits<float>::quiet_NaN();
 
 GridGeometry small() {
   return GridGeometry::ring(10, 8, 1.0);
@@ -181,20 +181,20 @@ TEST(ReduceSurface, GridMustMatchTheSource) {
 
 TEST(SkinReference, InterpolatesLinearlyAcrossTheSeamAndGivesUp) {
   const GridGeometry g = small();
-  std::vector<float> r(g.cells(), kNaN);
+  std::vector<float> r(g.cells(), kNoRadius);
   // Column 2: row 9 at 3 m, row 1 at 4 m; row 0 between them across the seam.
   r[g.index(9, 2)] = 3.0f;
   r[g.index(1, 2)] = 4.0f;
   EXPECT_NEAR(skinReference(r, g, 0, 2, 3), 3.5f, 1e-6);
   // Distance 1 from 3 m, 2 from 4 m: one third of the way.
-  r[g.index(1, 2)] = kNaN;
+  r[g.index(1, 2)] = kNoRadius;
   r[g.index(2, 2)] = 4.0f;
   EXPECT_NEAR(skinReference(r, g, 0, 2, 3), 3.0f + 1.0f / 3.0f, 1e-6);
   EXPECT_NEAR(skinReference(r, g, 0, 2, 1), 3.0f, 1e-6);  // only the near one within reach
   EXPECT_EQ(skinReference(r, g, 9, 2, 3), 3.0f);          // own value
   EXPECT_TRUE(std::isnan(skinReference(r, g, 5, 6, 3)));
   // Along the axis, not periodic: column 0 sees only column 1.
-  r.assign(g.cells(), kNaN);
+  r.assign(g.cells(), kNoRadius);
   r[g.index(4, 1)] = 2.0f;
   r[g.index(4, 7)] = 9.0f;
   EXPECT_EQ(skinReference(r, g, 4, 0, 3), 2.0f);

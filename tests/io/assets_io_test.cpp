@@ -15,19 +15,12 @@ namespace fs = std::filesystem;
 using namespace climbcover;
 using iotest::expectInputError;
 using iotest::TempDir;
+using iotest::bytesOf;
+using iotest::sameBits;
 
 namespace {
 const char* kFiles[] = {"grid.json", "labels.png", "radius.tiff", "normals.tiff"};
 
-std::map<std::string, std::string> bytesOf(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out[e.path().filename().string()] = io::readFile(e.path());
-  return out;
-}
-
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
 
 std::string tiff(const cv::Mat& m) {
   std::vector<uchar> buf;

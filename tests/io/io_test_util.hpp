@@ -10,8 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -51,6 +53,20 @@ void expectInputError(F&& f, const std::vector<std::string>& fragments) {
     for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << "message: " << msg << "\nmissing: " << frag;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "message spans lines: " << msg;
   }
+}
+
+// Every regular file of `dir` by name, with its bytes: round trips compare
+// these before and after.
+inline std::map<std::string, std::string> bytesOf(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file()) out[e.path().filename().string()] = io::readFile(e.path());
+  return out;
+}
+
+// Bit-for-bit equality: NaN payloads and -0 count.
+inline bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
 inline constexpr LabelId kPylon = 9;

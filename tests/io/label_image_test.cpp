@@ -14,15 +14,11 @@ namespace fs = std::filesystem;
 using namespace climbcover;
 using iotest::expectInputError;
 using iotest::TempDir;
+using iotest::bytesOf;
+using iotest::sameBits;
 
 namespace {
 
-std::map<std::string, std::string> bytesOf(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file()) out[e.path().filename().string()] = io::readFile(e.path());
-  return out;
-}
 
 // A written sample folder plus its exported image at `scale`.
 struct Fixture {

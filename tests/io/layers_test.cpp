@@ -11,6 +11,7 @@
 
 using namespace climbcover;
 using iotest::expectInputError;
+using iotest::sameBits;
 
 namespace {
 const std::string kPng = "assets/labels.png";
@@ -27,9 +28,6 @@ cv::Mat decodeMat(const std::string& bytes) {
   return cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), cv::IMREAD_UNCHANGED);
 }
 
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
 
 // Floats that a careless codec would change: NaN payloads, -0, denormals,
 // negatives, extremes.
