@@ -134,27 +134,107 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
   const double h = fp.width() / 2;
   struct Candidate {
     double d;
+    int dj, di;  // the offset from the target, as the disc enumerates it
     CellIndex f;
   };
   std::vector<Candidate> near;
+  std::vector<std::uint32_t> seen;  // per cell, the last target it was a candidate of
+  std::vector<double> column_rate;  // per column, the most columns per metre a line from its region cells crosses
+  std::vector<std::uint8_t> full;   // per column of the disc: may a cell off the target's row hit it?
+  std::uint32_t generation = 0;
   for (int j = 0; j < g.j_max; ++j)
     for (int i = 0; i < g.i_max; ++i) {
       const std::size_t k = g.index(i, j);
       if (!target[k] || scanned[k] || t.free[k]) continue;
-      const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
-      const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
-      near.clear();
-      for (int dj = -cols; dj <= cols; ++dj) {
-        const int jj = j + dj;
-        if (jj < 0 || jj >= g.j_max) continue;
-        for (int di = -rows; di <= rows; ++di) {
-          const int ii = g.wrapRow(i + di);
-          if (t.region[g.index(ii, jj)] != region) continue;
-          const double u = di * rm, v = dj * cm;
-          if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), {ii, jj}});
+      if (seen.empty()) {
+        seen.assign(g.cells(), 0);
+        column_rate.assign(std::size_t(g.j_max), 0.0);
+        std::vector<double> max_rm(std::size_t(g.j_max), 0.0);
+        for (std::size_t q = 0; q < g.cells(); ++q)
+          if (t.region[q] == region) {
+            double& m = max_rm[q % std::size_t(g.j_max)];
+            m = std::max(m, fp.rowMetres(q));
+          }
+        for (std::size_t c = 0; c < max_rm.size(); ++c) {
+          const double r = max_rm[c];
+          column_rate[c] = r / (std::sqrt(r * r + g.dz * g.dz) * g.dz);
         }
       }
-      std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
+      const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
+      const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
+      // The robot cells whose line can pass over the target lie on the
+      // lines through it, not anywhere in the disc of radius l_sensor / 2:
+      // a line along the meridian stays in its row, a line across the axis
+      // in its column, and a diagonal line through f passes over k exactly
+      // when the diagonal line through k passes over f (the line is sampled
+      // symmetrically about its centre), where f's metric is k's; the cells
+      // beside the diagonal are taken too, for a metric that changes from
+      // cell to cell. So the candidates are the row and the column through k
+      // within the disc and the two diagonal bands through k, each tested
+      // exactly as before: O(l / delta) cells per target instead of the
+      // disc's O((l / delta)^2), the same passes on both aircraft at 1, 4
+      // and 16 times the cells (checked by comparing path.csv there;
+      // BorderPass.ReachSearchMatchesTheDisc holds the search to the disc
+      // on random grids, but those do not need the cells beside the
+      // diagonals: only the example at 4 and 16 times does). Where the disc is the smaller (near
+      // the nose and tail tips, where a row is a few millimetres and a line
+      // crosses the whole ring) the disc is searched.
+      near.clear();
+      full.resize(std::size_t(2 * cols + 1));
+      ++generation;
+      const auto consider = [&](int ii, int jj) {
+        const int dj = jj - j;
+        if (jj < 0 || jj >= g.j_max || std::abs(dj) > cols) return;
+        const std::size_t kc = g.index(ii, jj);
+        if (t.region[kc] != region || seen[kc] == generation) return;
+        seen[kc] = generation;
+        // The smallest row offset in [-rows, rows] that wraps to ii, as the
+        // disc enumerates it (the order breaks ties in distance).
+        const int d0 = ii - i;
+        int di = d0 - g.i_max;
+        if (di < -rows) di = d0;
+        if (di < -rows) di = d0 + g.i_max;
+        if (di < -rows || di > rows) return;
+        const double u = di * rm, v = dj * cm;
+        if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), dj, di, {ii, jj}});
+      };
+      const double disc = double(2 * rows + 1) * double(2 * cols + 1);
+      const double lines = 2 * rows + 2 * cols + 2 * 5 * (2 * std::ceil(h / (0.5 * std::min(rm, cm))) + 1);
+      if (disc <= lines) {
+        // A robot cell off the target's row passes its line over it only
+        // across the axis or diagonally, and such a line's columns stay
+        // within half |b| + 1 of the robot's, b = rm / (|t| cm) columns per
+        // metre of line (SensorFootprint::covers): at most
+        // max_rm / (sqrt(max_rm^2 + dz^2) dz) in the column. Near a tip,
+        // where the disc is the whole ring, that leaves the row and a few
+        // columns. Row by row, so that each row is read in one stretch (the
+        // order of the candidates is set by the sort below).
+        for (int dj = -cols; dj <= cols; ++dj) {
+          const int jj = j + dj;
+          full[std::size_t(dj + cols)] = jj >= 0 && jj < g.j_max && std::abs(dj) <= h * column_rate[std::size_t(jj)] + 1;
+        }
+        const int dj0 = std::max(-cols, -j), dj1 = std::min(cols, g.j_max - 1 - j);
+        for (int di = -rows; di <= rows; ++di) {
+          const int ii = g.wrapRow(i + di);
+          const std::int32_t* in_row = &t.region[g.index(ii, j)];  // most cells near a tip are not free
+          for (int dj = dj0; dj <= dj1; ++dj)
+            if (in_row[dj] == region && (di == 0 || full[std::size_t(dj + cols)])) consider(ii, j + dj);
+        }
+      } else {
+        for (int dj = -cols; dj <= cols; ++dj) consider(i, j + dj);
+        for (int di = -rows; di <= rows; ++di) consider(g.wrapRow(i + di), j);
+        const auto diagonal = [&](std::size_t q) {
+          const CellIndex c = g.cell(q);
+          for (int a = -1; a <= 1; ++a) consider(g.wrapRow(c.i + a), c.j);
+          consider(c.i, c.j - 1);
+          consider(c.i, c.j + 1);
+        };
+        fp.line({i, j}, 1, 1, diagonal);
+        fp.line({i, j}, 1, -1, diagonal);
+      }
+      std::sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
+        return a.d != b.d ? a.d < b.d : a.dj != b.dj ? a.dj < b.dj : a.di < b.di;
+      });
       bool placed = false;
       for (const Candidate& c : near) {
         // The target's offset from the robot, in the robot's metric (the
@@ -172,15 +252,14 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         // Where the whole ring is shorter than the line (a nose tip) the
         // line's rows wrap and the offset is ambiguous: no skipping there.
         const bool ring_short = g.i_max * frm <= fp.width() + 2 * frm;
+        const double diagonal_m = std::sqrt(frm * frm + fcm * fcm);  // the length of a diagonal step
         for (int si = -1; si <= 1 && !placed; ++si)
           for (int sj = -1; sj <= 1 && !placed; ++sj) {
             const CellIndex n{c.f.i + si, c.f.j + sj};
             if ((!si && !sj) || !g.inside(n.i, n.j) || t.region[g.index(n)] != region) continue;
             const double tu = si * frm, tv = sj * fcm;
-            if (!ring_short && std::abs(ou * tu + ov * tv) > slack * std::sqrt(tu * tu + tv * tv)) continue;
-            bool hit = false;
-            fp.line(c.f, si, sj, [&](std::size_t q) { hit = hit || q == k; });
-            if (!hit) continue;
+            if (!ring_short && std::abs(ou * tu + ov * tv) > slack * (si && sj ? diagonal_m : si ? frm : fcm)) continue;
+            if (!fp.covers(c.f, si, sj, k)) continue;
             BorderPass p;
             p.cells = {c.f, n};
             fp.addRun(p.cells, scanned);

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "climbcover/plan/planner.hpp"
+#include "climbcover/plan/sensor_footprint.hpp"
 #include "test_grids.hpp"
 
 using namespace climbcover;
@@ -253,4 +255,155 @@ TEST(BorderPass, InsertionMatchesTryingEveryPosition) {
       EXPECT_EQ(got.area, area) << seed << " at " << n;
     }
   }
+}
+
+namespace {
+
+// A barrel that tapers along the axis from 2 m to a 3 mm tip (where the
+// whole ring is shorter than the sensor line and a diagonal line winds
+// round it), the radius jittered per cell when `noisy` (so that a robot
+// cell's metric differs from its target's), with random hatches and
+// windows.
+GridAssets taperedWithHatches(unsigned seed, bool noisy, double dz = 0.24) {
+  GridAssets a = randomAssets(seed, 48 + int(seed % 3) * 8, dz < 0.2 ? 140 : 70, 6);
+  a.geometry.dz = dz;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> jitter(0.9f, 1.1f);
+  const GridGeometry& g = a.geometry;
+  for (int i = 0; i < g.i_max; ++i)
+    for (int j = 0; j < g.j_max; ++j)
+      a.radius[g.index(i, j)] = float(2.0 * std::pow(0.0015, double(j) / (g.j_max - 1))) * (noisy ? jitter(rng) : 1.0f);
+  return a;
+}
+
+// The reach search as first written, the oracle for the fast one: every
+// cell of the region within l_sensor / 2 of the target (in the target's
+// metric), nearest first, each direction's line traced.
+void bruteForceReach(const Traversability& t, int region, SensorFootprint& fp, std::vector<std::uint16_t>& scanned,
+                     const std::vector<std::uint8_t>& target, std::vector<BorderPass>& passes) {
+  const GridGeometry& g = t.geometry;
+  const double h = fp.width() / 2;
+  struct Candidate {
+    double d;
+    CellIndex f;
+  };
+  std::vector<Candidate> near;
+  for (int j = 0; j < g.j_max; ++j)
+    for (int i = 0; i < g.i_max; ++i) {
+      const std::size_t k = g.index(i, j);
+      if (!target[k] || scanned[k] || t.free[k]) continue;
+      const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
+      const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
+      near.clear();
+      for (int dj = -cols; dj <= cols; ++dj) {
+        const int jj = j + dj;
+        if (jj < 0 || jj >= g.j_max) continue;
+        for (int di = -rows; di <= rows; ++di) {
+          const int ii = g.wrapRow(i + di);
+          if (t.region[g.index(ii, jj)] != region) continue;
+          const double u = di * rm, v = dj * cm;
+          if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), {ii, jj}});
+        }
+      }
+      std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
+      bool placed = false;
+      for (const Candidate& c : near) {
+        const std::size_t kf = g.index(c.f);
+        const double frm = fp.rowMetres(kf), fcm = fp.columnMetres(kf);
+        int off_i = i - c.f.i;
+        if (off_i > g.i_max / 2) off_i -= g.i_max;
+        if (off_i < -g.i_max / 2) off_i += g.i_max;
+        const double ou = off_i * frm, ov = (j - c.f.j) * fcm, slack = 0.5 * (frm + fcm) + 1e-9;
+        const bool ring_short = g.i_max * frm <= fp.width() + 2 * frm;
+        for (int si = -1; si <= 1 && !placed; ++si)
+          for (int sj = -1; sj <= 1 && !placed; ++sj) {
+            const CellIndex n{c.f.i + si, c.f.j + sj};
+            if ((!si && !sj) || !g.inside(n.i, n.j) || t.region[g.index(n)] != region) continue;
+            const double tu = si * frm, tv = sj * fcm;
+            if (!ring_short && std::abs(ou * tu + ov * tv) > slack * std::sqrt(tu * tu + tv * tv)) continue;
+            bool hit = false;
+            fp.line(c.f, si, sj, [&](std::size_t q) { hit = hit || q == k; });
+            if (!hit) continue;
+            BorderPass p;
+            p.cells = {c.f, n};
+            fp.addRun(p.cells, scanned);
+            passes.push_back(std::move(p));
+            placed = true;
+          }
+        if (placed) break;
+      }
+    }
+}
+
+}  // namespace
+
+// SensorFootprint::covers answers exactly what tracing the line answers,
+// for every direction, on a tapered, jittered skin whose tip ring is
+// shorter than the line (the line winds round it) and across the seam.
+TEST(BorderPass, LineTestMatchesTheTracedLine) {
+  std::size_t on = 0, asked = 0, wrong = 0;
+  std::string first;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const GridAssets a = taperedWithHatches(seed, seed % 2 == 1);
+    const GridGeometry& g = a.geometry;
+    const SensorFootprint fp(a, 0.8);
+    std::vector<std::uint8_t> visited(g.cells());
+    for (std::size_t at = seed; at < g.cells(); at += 37) {
+      const CellIndex c = g.cell(at);
+      for (int si = -1; si <= 1; ++si)
+        for (int sj = -1; sj <= 1; ++sj) {
+          if (!si && !sj) continue;
+          std::vector<std::size_t> line;
+          fp.line(c, si, sj, [&](std::size_t q) { visited[q] = 1, line.push_back(q); });
+          for (int j = std::max(0, c.j - 5); j < std::min(g.j_max, c.j + 6); ++j)
+            for (int i = 0; i < g.i_max; ++i) {
+              const std::size_t k = g.index(i, j);
+              if (fp.covers(c, si, sj, k) != (visited[k] != 0) && wrong++ == 0)
+                first = "seed " + std::to_string(seed) + " at " + std::to_string(c.i) + "," + std::to_string(c.j) +
+                        " dir " + std::to_string(si) + "," + std::to_string(sj) + " cell " + std::to_string(i) + "," +
+                        std::to_string(j);
+              on += visited[k];
+              ++asked;
+            }
+          for (std::size_t q : line) visited[q] = 0;
+        }
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << "first: " << first;
+  EXPECT_GT(on, asked / 50);  // not a grid of misses
+}
+
+// The reach search along the lines through each target places exactly the
+// passes the search over the whole disc places, in the same order: on
+// tapered skins down to a tip where the ring is shorter than the line,
+// uniform around the ring and jittered per cell, after a sparse sweep that
+// leaves many targets.
+TEST(BorderPass, ReachSearchMatchesTheDisc) {
+  std::size_t placed = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    // Fine columns (dz 0.06 m: a disc 15 columns wide) on two seeds.
+    const GridAssets a = taperedWithHatches(seed, seed % 2 == 0, seed <= 2 ? 0.06 : 0.24);
+    const Plan p = plan(a, PlannerSettings{});
+    const GridGeometry& g = a.geometry;
+    SensorFootprint fp(a, p.sensor_width);
+    std::vector<std::uint16_t> scanned(g.cells(), 0);
+    // Every third segment only: the rest of the skin is the targets'.
+    for (std::size_t n = 0; n < p.segments.size(); n += 3) {
+      const InspectionSegment& s = p.segments[n];
+      if (p.grids.regionAt(s.begin()) != p.start_region) continue;
+      std::vector<CellIndex> cells;
+      for (int m = 0; m < s.cells(); ++m) cells.push_back(s.at(m));
+      fp.addRun(cells, scanned);
+    }
+    std::vector<std::uint16_t> want_scanned = scanned, got_scanned = scanned;
+    std::vector<BorderPass> want, got;
+    bruteForceReach(p.grids, p.start_region, fp, want_scanned, p.grids.traversable, want);
+    addReachPasses(p.grids, p.start_region, fp, got_scanned, p.grids.traversable, got);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t n = 0; n < got.size(); ++n) EXPECT_EQ(got[n].cells, want[n].cells) << "pass " << n;
+    EXPECT_EQ(got_scanned, want_scanned);
+    placed += got.size();
+  }
+  EXPECT_GT(placed, 40u);
 }

@@ -46,6 +46,14 @@ class SensorFootprint {
   template <class Visit>
   void line(CellIndex at, int di, int dj, Visit&& visit) const;
 
+  // Whether line(at, di, dj, ...) visits cell k, without tracing the line:
+  // O(1) for travel along an axis, and for a diagonal only the samples whose
+  // column (or, where the line crosses rows faster than columns, whose
+  // row) can be k's, each tested as line() tests it. The reach passes ask
+  // this for every candidate and direction; near the nose and tail tips a
+  // row is a millimetre wide and a traced line is a thousand samples.
+  bool covers(CellIndex at, int di, int dj, std::size_t k) const;
+
   // Scans of one run (its cells in travel order) added to `count` (one per
   // cell per run, whatever the number of waypoints over it).
   void addRun(const std::vector<CellIndex>& cells, std::vector<std::uint16_t>& count);
