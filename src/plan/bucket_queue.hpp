@@ -12,11 +12,17 @@
 // inconsistency by rounding) goes into the current heap.
 // Storage (pool, heap, bucket heads) is kept between searches: once warm, a
 // search allocates nothing.
+// A bitmap marks the buckets that hold nodes, so that reaching the next one
+// costs a word scan per 64 buckets: narrow buckets (0.002 cost units) leave
+// hundreds empty between the nodes of a short search, and stepping through
+// them one by one was two thirds of the 544 short A* searches of the
+// optimised order's internal costs (issue 14).
 #pragma once
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
 
 #include "large_buffer.hpp"
 
@@ -29,6 +35,7 @@ class BucketQueue {
 
   void reset(double base_f) {
     std::fill(head_.begin(), head_.begin() + std::ptrdiff_t(used_), kNone);
+    std::fill(occupied_.begin(), occupied_.begin() + std::ptrdiff_t((used_ + 63) / 64), std::uint64_t(0));
     pool_.clear();
     heap_.clear();
     base_ = base_f;
@@ -44,18 +51,23 @@ class BucketQueue {
       std::push_heap(heap_.begin(), heap_.end(), Worse{});
       return;
     }
-    if (b >= head_.size()) head_.resize(std::max(b + 1, 2 * head_.size()), kNone);
+    if (b >= head_.size()) {
+      head_.resize(std::max(b + 1, 2 * head_.size()), kNone);
+      occupied_.resize((head_.size() + 63) / 64, 0);
+    }
     if (b >= used_) used_ = b + 1;
     pushLarge(pool_, Link{n, head_[b]});
     head_[b] = std::uint32_t(pool_.size() - 1);
+    occupied_[b / 64] |= std::uint64_t(1) << (b % 64);
   }
 
   // Removes the minimum into `out`; false when empty.
   bool pop(Node& out) {
     while (heap_.empty()) {
-      if (++current_ >= used_) return false;
+      if (!nextOccupied()) return false;
       for (std::uint32_t k = head_[current_]; k != kNone; k = pool_[k].next) pushLarge(heap_, pool_[k].node);
       head_[current_] = kNone;
+      occupied_[current_ / 64] &= ~(std::uint64_t(1) << (current_ % 64));
       std::make_heap(heap_.begin(), heap_.end(), Worse{});
     }
     std::pop_heap(heap_.begin(), heap_.end(), Worse{});
@@ -75,9 +87,25 @@ class BucketQueue {
     std::uint32_t next;
   };
 
+  // Moves current_ to the next bucket after it that holds nodes; false when none does.
+  bool nextOccupied() {
+    std::size_t b = current_ + 1;
+    if (b >= used_) return false;
+    std::size_t w = b / 64;
+    std::uint64_t bits = occupied_[w] & (~std::uint64_t(0) << (b % 64));
+    const std::size_t words = (used_ + 63) / 64;
+    while (bits == 0) {
+      if (++w >= words) return false;
+      bits = occupied_[w];
+    }
+    current_ = w * 64 + std::size_t(__builtin_ctzll(bits));
+    return current_ < used_;
+  }
+
   std::vector<Node> heap_;           // the current bucket
   std::vector<Link> pool_;           // nodes of later buckets, as linked lists
   std::vector<std::uint32_t> head_;  // first pool entry per bucket
+  std::vector<std::uint64_t> occupied_;  // bit b: bucket b holds nodes (b > current_)
   std::size_t current_ = 0, used_ = 0;
   double base_ = 0, inv_width_;
 };

@@ -63,8 +63,7 @@ void MultiTargetSearch::setTargets(const std::vector<CellIndex>& cells, const st
   }
 }
 
-void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out,
-                               bool reverse) {
+void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out) {
   if (!geometry_.inside(source.i, source.j) || state_[padded(source)].target == kBlocked)
     throw std::invalid_argument("MultiTargetSearch: the source must be a free cell");
   out.cost.assign(groups_.size(), std::numeric_limits<double>::infinity());
@@ -109,8 +108,7 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
       CellState& c = state_[nb];
       if (c.target == kBlocked) continue;
       const int nr = n.row + kDi[k];
-      // Forwards the step n -> nb enters nb; backwards it is nb -> n, into n.
-      const double gn = n.g + weight_[std::size_t(reverse ? n.row : nr)] * kLen[k];
+      const double gn = n.g + weight_[std::size_t(nr)] * kLen[k];  // the step n -> nb enters nb
       if (c.stamp == gen && gn >= c.g) continue;
       c.g = gn;
       c.stamp = gen;
@@ -124,15 +122,13 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
 // buckets one cost unit wide nothing settled from bucket k lands in k, and a
 // cell's cost is final when its bucket is reached. A step costs at most
 // 2 sqrt 2 < 3, so four buckets in a ring hold everything pending. No heap:
-// this pass settles every free cell of the grid.
-std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vector<double>& back) {
-  if (++generation_ == 0) {
-    for (CellState& c : state_) c.stamp = 0;
-    generation_ = 1;
-  }
-  const std::uint32_t gen = generation_;
-  detail::assignLarge(label, state_.size(), std::int32_t(-1));
-  detail::assignLarge(back, state_.size(), 0.0);
+// this pass settles every free cell of the grid. Its own per-cell record
+// (cost, cost back, label) instead of the search state plus two arrays: one
+// memory access per neighbour instead of three, which on 10 M cells (a
+// cache miss each) was most of the flood's time.
+std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
+  constexpr double kUnreached = std::numeric_limits<double>::infinity();
+  detail::assignLarge(cells, state_.size(), FloodCell{kUnreached, 0.0, -1, 0});
   struct Entry {
     double g;
     std::uint32_t idx;
@@ -141,10 +137,11 @@ std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vect
   std::size_t pending = 0;
   for (std::size_t k = 0; k < state_.size(); ++k) {
     const std::int32_t t = state_[k].target;
+    if (t == kBlocked) continue;
+    cells[k].open = 1;
     if (t < 0) continue;
-    state_[k].g = 0;
-    state_[k].stamp = gen;
-    label[k] = t;
+    cells[k].g = 0;
+    cells[k].label = t;
     ring[0].push_back({0.0, std::uint32_t(k)});
     ++pending;
   }
@@ -153,20 +150,20 @@ std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vect
     std::vector<Entry>& here = ring[bucket & 3];
     for (std::size_t q = 0; q < here.size(); ++q) {
       const Entry e = here[q];
-      if (e.g > state_[e.idx].g) continue;  // stale
+      const FloodCell from = cells[e.idx];
+      if (e.g > from.g) continue;  // stale
       ++expanded;
       const int row = int(e.idx / width_);
       for (int k = 0; k < 8; ++k) {
         const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
-        CellState& c = state_[nb];
-        if (c.target == kBlocked) continue;
+        FloodCell& c = cells[nb];
+        if (!c.open) continue;
         const int nr = row + kDi[k];
         const double gn = e.g + weight_[std::size_t(nr)] * kLen[k];
-        if (c.stamp == gen && gn >= c.g) continue;
+        if (gn >= c.g) continue;
         c.g = gn;
-        c.stamp = gen;
-        label[nb] = label[e.idx];
-        back[nb] = back[e.idx] + weight_[std::size_t(row)] * kLen[k];  // the step nb -> e enters e
+        c.label = from.label;
+        c.back = from.back + weight_[std::size_t(row)] * kLen[k];  // the step nb -> e enters e
         ring[std::size_t(gn) & 3].push_back({gn, nb});
         ++pending;
       }
@@ -180,24 +177,22 @@ std::size_t MultiTargetSearch::flood(std::vector<std::int32_t>& label, std::vect
 std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   const std::size_t t = groups_.size();
   pairs.assign(t * t, std::numeric_limits<double>::infinity());
-  std::vector<std::int32_t> label;
-  std::vector<double> back;
-  const std::size_t expanded = flood(label, back);
-  const std::uint32_t gen = generation_;
+  std::vector<FloodCell> cells;
+  const std::size_t expanded = flood(cells);
   // Every step x -> y between cells of two targets' trees closes a path.
   // Rows in order: the scan reads rows r - 1..r + 1 only (the search itself
-  // jumps about the whole grid).
+  // jumps about the whole grid). A cell is reached exactly when it has a label.
   const std::size_t height = state_.size() / width_;
   for (std::size_t r = 1; r + 1 < height; ++r)
     for (std::size_t col = 1; col + 1 < width_; ++col) {
       const std::size_t y = r * width_ + col;
-      if (state_[y].stamp != gen || state_[y].target == kBlocked) continue;
-      const std::int32_t b = label[y];
+      const std::int32_t b = cells[y].label;
+      if (b < 0) continue;
       for (int k = 0; k < 8; ++k) {
         const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);  // x + offset_[k] == y
-        const std::int32_t a = label[x];
-        if (a < 0 || a == b || state_[x].stamp != gen) continue;
-        const double c = state_[x].g + weight_[r] * kLen[k] + back[y];
+        const std::int32_t a = cells[x].label;
+        if (a < 0 || a == b) continue;
+        const double c = cells[x].g + weight_[r] * kLen[k] + cells[y].back;
         double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
         if (c < slot) slot = c;
       }

@@ -1,6 +1,7 @@
 #include "climbcover/plan/optimized_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -35,26 +36,60 @@ CellIndex endOf(const InspectionSegment& s, bool rev) { return rev ? CellIndex{s
 constexpr double kGuess = 4.0;  // times the bound, for a pair no path joined (none does in one region)
 
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoEdge = std::numeric_limits<double>::infinity();
 
-// All-pairs shortest chains in place over an n x n matrix (kInf: no edge).
+// All-pairs shortest chains in place over an n x n matrix (kNoEdge: no edge).
+// Row k is copied out so that the compiler knows the rows do not alias and
+// vectorises the inner loop (a third of the time on 116 portals); a == k
+// changes nothing (d[k][k] = 0), so skipping it or not gives the same matrix.
 void closeOver(std::vector<double>& d, std::size_t n) {
+  std::vector<double> row_k(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double* dk = &d[k * n];
+    std::copy(d.begin() + std::ptrdiff_t(k * n), d.begin() + std::ptrdiff_t(k * n + n), row_k.begin());
+    const double* __restrict dk = row_k.data();
     for (std::size_t a = 0; a < n; ++a) {
       const double dak = d[a * n + k];
-      if (dak == kInf || a == k) continue;
-      double* da = &d[a * n];
-      for (std::size_t b = 0; b < n; ++b) da[b] = std::min(da[b], dak + dk[b]);
+      if (dak == kNoEdge || a == k) continue;
+      double* __restrict da = &d[a * n];
+      for (std::size_t b = 0; b < n; ++b) {
+        const double via = dak + dk[b];
+        da[b] = via < da[b] ? via : da[b];
+      }
     }
   }
 }
 
 constexpr std::uint8_t kChain = 2;  // OrderModel::exact: the cost of a chain of known connections
 
+using PathKey = std::array<int, 4>;  // from.i, from.j, to.i, to.j
+PathKey keyOf(CellIndex a, CellIndex b) { return {a.i, a.j, b.i, b.j}; }
+
+// Every connection planned by A* while building and solving the model, by
+// its ends: the planner draws the tour's connections from here instead of
+// searching them again (the same search gives the same path).
+struct PathStore {
+  std::map<PathKey, std::size_t> index;
+  std::vector<ConnectingSegment> paths;
+  void add(CellIndex from, CellIndex to, const std::vector<CellIndex>& between, double cost) {
+    auto [it, fresh] = index.emplace(keyOf(from, to), paths.size());
+    if (!fresh) return;
+    ConnectingSegment c;
+    c.from = from;
+    c.to = to;
+    c.cells = between;
+    c.cost = cost;
+    paths.push_back(std::move(c));
+  }
+  const ConnectingSegment* find(CellIndex from, CellIndex to) const {
+    const auto it = index.find(keyOf(from, to));
+    return it == index.end() ? nullptr : &paths[it->second];
+  }
+};
+
 // A* for every pair `tour` uses whose cost is a guess (and, with `chains`,
 // a chain); returns how many.
-std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, ConnectionPlanner& astar, bool chains) {
+std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, ConnectionPlanner& astar, bool chains,
+                        PathStore& store) {
   std::vector<CellIndex> between;
   std::size_t fixed = 0;
   for (std::size_t k = 1; k < tour.order.size(); ++k) {
@@ -65,6 +100,7 @@ std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, Connect
     double cost = 0;
     if (!astar.connect(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost))
       throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+    store.add(m.cells[std::size_t(a)], m.cells[std::size_t(b)], between, cost);
     p.cost[ab] = m.bound[ab] = cost;
     m.exact[ab] = 1;
     ++fixed;
@@ -77,7 +113,7 @@ std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, Connect
 // as much as the searches on a paper-size grid.
 OrderModel buildModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                       const Traversability& grids, int region, const std::optional<CellIndex>& start,
-                      const OrderSettings& settings, ConnectionPlanner& astar) {
+                      const OrderSettings& settings, ConnectionPlanner& astar, PathStore& store) {
   OrderModel m;
   // Clusters: each area's segments of the region, in ascending j. An area
   // whose segments leave the region and come back (not seen, but cheap to
@@ -131,9 +167,11 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
       opt.internal = 0;
       for (std::size_t t = 0; t + 1 < order.size(); ++t) {
         double cost = 0;
-        if (!astar.connect(endOf(segments[std::size_t(order[t])], rev[t]),
-                           beginOf(segments[std::size_t(order[t + 1])], rev[t + 1]), between, cost))
+        const CellIndex from = endOf(segments[std::size_t(order[t])], rev[t]);
+        const CellIndex to = beginOf(segments[std::size_t(order[t + 1])], rev[t + 1]);
+        if (!astar.connect(from, to, between, cost))
           throw std::logic_error("optimizeOrder: an area's segments are not connected");
+        store.add(from, to, between, cost);
         opt.internal += cost;
       }
     }
@@ -147,7 +185,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
   // holds a lower bound per pair: the exact cost where known, else the A*'s
   // admissible row bound (every row between entered once at its weight).
   const std::size_t pp = p.portals * p.portals;
-  p.cost.assign(pp, kInf);
+  p.cost.assign(pp, kNoEdge);
   m.exact.assign(pp, 0);
   m.bound.assign(pp, 0.0);
   MultiTargetSearch search(grids.geometry, grids.free);
@@ -159,7 +197,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
       ++m.stats.searches;
       m.stats.expanded += r.expanded;
       for (std::size_t b = 0; b < p.portals; ++b) {
-        if (r.cost[b] == kInf) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+        if (r.cost[b] == kNoEdge) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
         p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[b];
         m.exact[a * p.portals + b] = 1;
       }
@@ -180,7 +218,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
         const double di = std::abs(x.i - y.i), dj = std::abs(x.j - y.j);
         m.bound[a * p.portals + b] = a == b ? 0.0 : rows + dj - (2.0 - M_SQRT2) * std::min(di, dj);
         double& c = p.cost[a * p.portals + b];
-        if (c == kInf)  // joined by nothing: cannot happen within one region; keep the solver finite
+        if (c == kNoEdge)  // joined by nothing: cannot happen within one region; keep the solver finite
           c = kGuess * (m.bound[a * p.portals + b] + 1.0);
         m.exact[a * p.portals + b] = a == b ? 1 : kChain;
       }
@@ -206,14 +244,16 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
                            const Traversability& grids, int region, const std::optional<CellIndex>& start,
                            const OrderSettings& settings) {
   ConnectionPlanner astar(grids.geometry, grids.free);
-  return buildModel(segments, areas, grids, region, start, settings, astar);
+  PathStore store;
+  return buildModel(segments, areas, grids, region, start, settings, astar, store);
 }
 
 OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                              const Traversability& grids, int region, const std::optional<CellIndex>& start,
                              const OrderSettings& settings) {
   ConnectionPlanner astar(grids.geometry, grids.free);
-  OrderModel m = buildModel(segments, areas, grids, region, start, settings, astar);
+  PathStore store;
+  OrderModel m = buildModel(segments, areas, grids, region, start, settings, astar, store);
   TourProblem& p = m.problem;
   OptimizedOrder out;
   out.stats = m.stats;
@@ -238,7 +278,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
     // Plan exactly every pair the tour uses whose cost is only a guess (a
     // chain is a real path: the exact cost can only make the tour cheaper,
     // so those wait for the last round).
-    const std::size_t fixed = planExactly(p, m, tour, astar, false);
+    const std::size_t fixed = planExactly(p, m, tour, astar, false, store);
     out.stats.exact_pairs += fixed;
     if (fixed == 0) break;
     seed = tour.order;
@@ -246,7 +286,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   }
   // The chains the final tour uses, exactly: its cost is then that of the
   // connections the planner draws.
-  out.stats.exact_pairs += planExactly(p, m, tour, astar, true);
+  out.stats.exact_pairs += planExactly(p, m, tour, astar, true, store);
   tour.cost = tourCost(p, tour);
   out.stats.cost = tour.cost;
   TourProblem bounds = p;
@@ -263,6 +303,15 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
     }
   }
   out.start = start ? *start : beginOf(segments[std::size_t(out.sequence.front())], out.reversed[std::size_t(out.sequence.front())] != 0);
+  // The connections between consecutive segments of the sequence that were
+  // planned above (all of them unless a pair's cost came from the exact
+  // matrix's searches, which keep no paths).
+  for (std::size_t k = 1; k < out.sequence.size(); ++k) {
+    const int a = out.sequence[k - 1], b = out.sequence[k];
+    const ConnectingSegment* c = store.find(endOf(segments[std::size_t(a)], out.reversed[std::size_t(a)] != 0),
+                                            beginOf(segments[std::size_t(b)], out.reversed[std::size_t(b)] != 0));
+    if (c) out.connections.push_back(*c);
+  }
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "climbcover/plan/planner.hpp"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -46,7 +48,9 @@ int runId(const Plan& p, RunRef r) { return r.border ? int(p.segments.size()) + 
 // by the travel order (the start, then each run's end to the next one's
 // beginning), so the searches are independent: threads take the next
 // unplanned connection from a shared counter, each with its own planner.
-void connectAll(Plan& p, unsigned threads) {
+// `known`: connections already planned (the optimised order's), reused
+// where a connection has the same ends: A* gives the same path again.
+void connectAll(Plan& p, unsigned threads, const std::vector<ConnectingSegment>& known) {
   const GridGeometry& g = p.grids.geometry;
   p.connections.assign(p.route.size(), {});
   CellIndex here = p.start;
@@ -61,9 +65,26 @@ void connectAll(Plan& p, unsigned threads) {
     here = runEnd(p, r);
     previous = c.to_segment;
   }
+  std::vector<std::size_t> todo;  // connections still to search
+  {
+    const auto key = [](const ConnectingSegment& c) { return std::array<int, 4>{c.from.i, c.from.j, c.to.i, c.to.j}; };
+    std::vector<std::pair<std::array<int, 4>, std::size_t>> sorted;
+    for (std::size_t k = 0; k < known.size(); ++k) sorted.push_back({key(known[k]), k});
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t n = 0; n < p.connections.size(); ++n) {
+      ConnectingSegment& c = p.connections[n];
+      const auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(key(c), std::size_t(0)));
+      if (c.from != c.to && it != sorted.end() && it->first == key(c)) {
+        c.cells = known[it->second].cells;
+        c.cost = known[it->second].cost;
+      } else {
+        todo.push_back(n);
+      }
+    }
+  }
   constexpr std::size_t kParallelCells = 1'000'000;
   if (threads == 0) threads = g.cells() >= kParallelCells ? 2 : 1;
-  threads = unsigned(std::min<std::size_t>(threads, p.connections.size()));
+  threads = unsigned(std::min<std::size_t>(threads, todo.size()));
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
@@ -72,9 +93,9 @@ void connectAll(Plan& p, unsigned threads) {
       ConnectionPlanner astar(g, p.grids.free);
       std::vector<CellIndex> between;
       while (!failed) {
-        const std::size_t n = next.fetch_add(1);
-        if (n >= p.connections.size()) break;
-        ConnectingSegment& c = p.connections[n];
+        const std::size_t t = next.fetch_add(1);
+        if (t >= todo.size()) break;
+        ConnectingSegment& c = p.connections[todo[t]];
         if (!astar.connect(c.from, c.to, between, c.cost))  // same region: cannot happen
           throw std::logic_error("plan: no connection between cells of one region");
         c.cells = between;
@@ -264,11 +285,13 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   t0 = Clock::now();
   p.areas = paper ? decomposeAreas(p.segments, p.grids) : decomposeAreas(p.segments, p.grids, p.lattice.previous);
   std::vector<int> order;
+  std::vector<ConnectingSegment> known;  // connections the ordering planned already
   if (p.order == PlanOrder::areas) {
     order = p.areas.order();
     for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = p.areas.reversed[k] != 0;
   } else if (p.order == PlanOrder::optimized) {
-    const OptimizedOrder o = optimizeOrder(p.segments, p.areas, p.grids, p.start_region, settings.start, settings.optimizer);
+    OptimizedOrder o = optimizeOrder(p.segments, p.areas, p.grids, p.start_region, settings.start, settings.optimizer);
+    known = std::move(o.connections);
     order = o.sequence;  // the start's region only: the filter below keeps it whole
     for (std::size_t k = 0; k < p.segments.size(); ++k) p.segments[k].reversed = o.reversed[k] != 0;
     p.tour = o.stats;
@@ -306,7 +329,7 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
   }
 
   t0 = Clock::now();
-  connectAll(p, settings.threads);
+  connectAll(p, settings.threads, known);
   p.timings.connecting = msSince(t0);
 
   t0 = Clock::now();

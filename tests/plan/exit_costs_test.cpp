@@ -98,30 +98,6 @@ RandomTargets randomTargets(unsigned seed, std::size_t count) {
 
 }  // namespace
 
-TEST(MultiTargetSearch, ReverseCostsAreTheConnectionsIntoTheSource) {
-  // Steps cost the weight of the cell entered, so a -> b and b -> a differ;
-  // the backward search must give the first, as A* from each target does.
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    const RandomTargets x = randomTargets(seed, 20);
-    if (x.cells.empty()) continue;
-    MultiTargetSearch search(x.t.geometry, x.t.free);
-    search.setTargets(x.cells, x.groups);
-    ConnectionPlanner astar(x.t.geometry, x.t.free);
-    MultiTargetSearch::Result r;
-    std::vector<CellIndex> between;
-    for (std::size_t s = 0; s < x.cells.size(); s += 4) {
-      search.search(x.cells[s], x.groups[s], 0, r, true);
-      for (std::size_t k = 0; k < x.cells.size(); ++k) {
-        double cost = 0;
-        if (astar.connect(x.cells[k], x.cells[s], between, cost))
-          EXPECT_NEAR(r.cost[k], cost, 1e-9 * (1 + cost)) << "seed " << seed << " " << k << " -> " << s;
-        else
-          EXPECT_EQ(r.cost[k], std::numeric_limits<double>::infinity());
-      }
-    }
-  }
-}
-
 TEST(MultiTargetSearch, JoinedNeighboursAreRealPathsThatConnectEachRegion) {
   // Every joined pair costs at least its exact cost (a real path); the
   // pairs joined link every target of a region to every other (chains of

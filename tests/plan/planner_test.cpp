@@ -196,6 +196,7 @@ TEST(Planner, CylinderHasExactLengthsAndOneBoustrophedonArea) {
   const GridAssets a = cylinder(40, 12, radius, dz);
   PlannerSettings s;
   s.spacing = PlanSpacing::paper;
+  s.order = PlanOrder::areas;  // Algorithm 1: the first segment ascending, then alternating
   s.sensor_width = 1.0;  // delta_j = floor(1.0 / 0.48) = 2
   const Plan p = plan(a, s);
   expectValidPlan(a, p);
@@ -419,7 +420,18 @@ TEST(Planner, OptimizedTourCostIsItsConnectionsCost) {
       const Plan p = plan(a, s);
       expectValidPlan(a, p);
       double sum = 0;
-      for (const ConnectingSegment& c : p.connections) sum += c.cost;
+      // Most connections are the ordering's own A* paths, reused: each must
+      // be exactly what a fresh search between its ends draws.
+      ConnectionPlanner fresh(p.grids.geometry, p.grids.free);
+      std::vector<CellIndex> cells;
+      for (const ConnectingSegment& c : p.connections) {
+        sum += c.cost;
+        double cost = 0;
+        ASSERT_TRUE(fresh.connect(c.from, c.to, cells, cost));
+        EXPECT_EQ(cost, c.cost) << "seed " << seed;
+        ASSERT_EQ(cells.size(), c.cells.size()) << "seed " << seed;
+        for (std::size_t k = 0; k < cells.size(); ++k) EXPECT_EQ(cells[k], c.cells[k]);
+      }
       EXPECT_NEAR(p.tour.cost, sum, 1e-9 * (1 + sum)) << "seed " << seed;
       EXPECT_LE(p.tour.lower_bound, p.tour.cost + 1e-9);
       EXPECT_GT(p.tour.lower_bound, 0.0);

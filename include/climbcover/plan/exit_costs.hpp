@@ -48,9 +48,7 @@ class MultiTargetSearch {
   };
   // From the free cell `source`, until every target is settled or
   // `groups_wanted` groups other than `own_group` have a settled target (0 = no limit).
-  // reverse: the costs of the connections from each target to `source`
-  // instead (a step into a cell costs that cell's weight, so the two differ).
-  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out, bool reverse = false);
+  void search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out);
 
   // Neighbouring targets joined by one search in all, however many targets
   // (after Mehlhorn's Voronoi construction): one Dijkstra from every target
@@ -92,8 +90,14 @@ class MultiTargetSearch {
   std::unique_ptr<OpenList> open_;
   std::ptrdiff_t offset_[8];
   // The Dijkstra from every target at once behind joinNeighbours: per
-  // padded cell, its target (-1: not reached) and the cost back to it.
-  std::size_t flood(std::vector<std::int32_t>& label, std::vector<double>& back);
+  // padded cell, the cost from its nearest target, the cost of that tree
+  // path walked back, and the target (-1: not reached).
+  struct FloodCell {
+    double g, back;
+    std::int32_t label;
+    std::int32_t open;  // 1: a free cell
+  };
+  std::size_t flood(std::vector<FloodCell>& cells);
   std::uint32_t padded(CellIndex c) const { return std::uint32_t((std::size_t(c.i) + 1) * width_ + std::size_t(c.j) + 1); }
 };
 

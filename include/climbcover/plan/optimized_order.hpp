@@ -30,6 +30,7 @@
 
 #include "climbcover/core/grid.hpp"
 #include "climbcover/plan/area.hpp"
+#include "climbcover/plan/connecting_segment.hpp"
 #include "climbcover/plan/inspection_segment.hpp"
 #include "climbcover/plan/tour.hpp"
 #include "climbcover/plan/traversability.hpp"
@@ -61,6 +62,10 @@ struct OptimizedOrder {
   std::vector<std::uint8_t> reversed;  // per segment of S
   CellIndex start;                     // the given start, or the first entry
   TourStatistics stats;
+  // Connections the ordering already planned by A* between consecutive
+  // segments of `sequence` (from, to, cells, cost; from_segment and
+  // to_segment unset): the planner reuses them instead of searching again.
+  std::vector<ConnectingSegment> connections;
 };
 
 // `segments` and `areas` as sampleSegments and decomposeAreas give them;

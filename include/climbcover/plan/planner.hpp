@@ -2,7 +2,8 @@
 // to 3.5, issue 4). Stages, each timed:
 //   grids       B, its dilation, O and the free-space regions (traversability.hpp)
 //   sampling    the inspection segments S (inspection_segment.hpp)
-//   ordering    Algorithm 1 (area.hpp), or the sampling order for --order none
+//   ordering    the optimised tour over the areas (optimized_order.hpp, the default),
+//               Algorithm 1 (area.hpp, --order areas), or the sampling order (--order none)
 //   connecting  the weighted A* between consecutive segments (connecting_segment.hpp)
 //   projection  the 3D waypoints (waypoint.hpp) and the statistics
 //
@@ -54,8 +55,8 @@ struct PlannerSettings {
   PlanSpacing spacing = PlanSpacing::sensor;  // --spacing
   double overlap = 0.05;               // --overlap, metres: neighbouring footprints overlap by this much
   double clearance = 0.3;              // --clearance, metres on the skin from the robot's centre to obstacles
-  PlanOrder order = PlanOrder::areas;  // --order
-  OrderSettings optimizer;             // for --order optimized
+  PlanOrder order = PlanOrder::optimized;  // --order (the default since it plans within 10 ms, issue 14)
+  OrderSettings optimizer;                 // for --order optimized
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
   // Threads for the connections (independent A* searches, each thread with
@@ -102,7 +103,7 @@ struct PlanTimings {  // milliseconds, steady_clock
 };
 
 struct Plan {
-  PlanOrder order = PlanOrder::areas;
+  PlanOrder order = PlanOrder::optimized;
   int delta_j = 0;
   double sensor_width = 0;  // as given (delta_j may override it)
   PlanSpacing spacing = PlanSpacing::sensor;
