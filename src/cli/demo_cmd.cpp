@@ -1,9 +1,11 @@
 // `climbcover demo -o DIR`: the whole pipeline on the bundled example
 // aircraft. prepare -> DIR/assets; the default plan (sensor-width spacing,
-// border passes) -> DIR/plan; the paper's method (--spacing paper) sorted by
-// areas -> DIR/plan-paper and its baseline without sorting -> DIR/plan-none,
-// with the comparison of the paper's Table 5 and of the two spacings; the
-// figures of `render` -> DIR/render.
+// border passes, optimized order) -> DIR/plan and the same in Algorithm 1's
+// order -> DIR/plan-areas; the paper's spacing (--spacing paper) in the three
+// orders: optimized -> DIR/plan-paper-optimized, sorted by areas (the
+// paper's method) -> DIR/plan-paper, its baseline without sorting ->
+// DIR/plan-none; with the comparison of the paper's Table 5, of the orders
+// and of the two spacings; the figures of `render` -> DIR/render.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -65,21 +67,22 @@ void runDemo(const DemoOptions& o, const Output& out) {
   };
   std::vector<Row> rows;
   std::vector<Plan> plans;  // kept for the figures
-  // The paper's method (Table 5: sorting by areas and without), issue 14's
-  // optimized order at the paper's spacing, then the default (sensor-width
-  // spacing, metric clearance, border passes) in Algorithm 1's order and in
-  // the optimized one. demo/plan is the default.
+  // At the paper's spacing the three orders side by side: issue 14's
+  // optimized one, then the paper's method (Table 5: sorting by areas and
+  // without); then the default (sensor-width spacing, metric clearance,
+  // border passes, optimized order) and the same in Algorithm 1's order.
+  // demo/plan is the default.
   struct Variant {
     PlanSpacing spacing;
     PlanOrder order;
     const char* folder;
     const char* name;
   };
-  for (const Variant& v : {Variant{PlanSpacing::paper, PlanOrder::areas, "plan-paper", "paper: sorting by areas"},
+  for (const Variant& v : {Variant{PlanSpacing::paper, PlanOrder::optimized, "plan-paper-optimized", "paper: optimized order"},
+                           Variant{PlanSpacing::paper, PlanOrder::areas, "plan-paper", "paper: sorting by areas"},
                            Variant{PlanSpacing::paper, PlanOrder::none, "plan-none", "paper: without sorting"},
-                           Variant{PlanSpacing::paper, PlanOrder::optimized, "plan-paper-optimized", "paper: optimized order"},
-                           Variant{PlanSpacing::sensor, PlanOrder::areas, "plan", "default: sensor spacing"},
-                           Variant{PlanSpacing::sensor, PlanOrder::optimized, "plan-optimized", "sensor, optimized order"}}) {
+                           Variant{PlanSpacing::sensor, PlanOrder::optimized, "plan", "default: sensor, optimized"},
+                           Variant{PlanSpacing::sensor, PlanOrder::areas, "plan-areas", "sensor, sorting by areas"}}) {
     PlannerSettings s;
     s.spacing = v.spacing;
     s.order = v.order;
@@ -98,7 +101,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   figures.assets = &prepared.assets.grid;
   figures.cloud = &prepared.cloud;
   figures.plan = &plans[3];
-  figures.plan_none = &plans[1];
+  figures.plan_none = &plans[2];
   // Skin coverage (issue 12) of the plan just written, on the example's mesh:
   // coverage.json into the plan folder, its figures with the others.
   const io::PlanFolder plan_folder = io::loadPlanFolder(dir / "plan");
@@ -129,20 +132,20 @@ void runDemo(const DemoOptions& o, const Output& out) {
                 r.stats.connecting_length_m, r.stats.connecting_cells, r.stats.path_length_m / kRobotSpeed / 3600.0,
                 100.0 * r.skin.scanned_share, r.skin.mean_multiplicity);
   std::printf("ratio areas/none (paper spacing): path %.2f, connecting waypoints %.2f (paper: 0.49 and 0.07)\n",
-              rows[0].stats.path_length_m / rows[1].stats.path_length_m,
-              double(rows[0].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[1].stats.connecting_cells)));
+              rows[1].stats.path_length_m / rows[2].stats.path_length_m,
+              double(rows[1].stats.connecting_cells) / double(std::max<std::size_t>(1, rows[2].stats.connecting_cells)));
   std::printf("ratio optimized/areas, connecting length: %.2f at the paper's spacing, %.2f at the sensor's\n",
-              rows[2].stats.connecting_length_m / std::max(1e-9, rows[0].stats.connecting_length_m),
-              rows[4].stats.connecting_length_m / std::max(1e-9, rows[3].stats.connecting_length_m));
-  std::printf("ratio default/paper (both sorted by areas): path %.2f; time at %.1f m/s, skin scanned by the sensor model "
-              "of `coverage`\n",
-              rows[3].stats.path_length_m / rows[0].stats.path_length_m, kRobotSpeed);
+              rows[0].stats.connecting_length_m / std::max(1e-9, rows[1].stats.connecting_length_m),
+              rows[3].stats.connecting_length_m / std::max(1e-9, rows[4].stats.connecting_length_m));
+  std::printf("ratio sensor/paper spacing (both sorted by areas): path %.2f; time at %.1f m/s, skin scanned by the sensor "
+              "model of `coverage`\n",
+              rows[4].stats.path_length_m / rows[1].stats.path_length_m, kRobotSpeed);
   const skin::CoverageSummary& on = skin.report.sensor_on.summary;
   std::printf("skin coverage of demo/plan, measured on the mesh: %.2f%% of %.1f m2 scanned, mean passes %.2f (sensor always on: %.2f%%, %.2f)\n",
               100 * on.scanned_share, on.skin_area_m2, on.mean_passes_scanned,
               100 * skin.report.always_on.summary.scanned_share, skin.report.always_on.summary.mean_passes_scanned);
-  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json, plan.glb), %s/plan-paper, "
-              "%s/plan-none, %s/plan-paper-optimized, %s/plan-optimized, %s/render (figures)\n",
+  std::printf("outputs: %s/assets, %s/plan (plan.png, path.csv, poses.csv, path.ply, plan.json, plan.glb), %s/plan-areas, "
+              "%s/plan-paper-optimized, %s/plan-paper, %s/plan-none, %s/render (figures)\n",
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str(), dir.string().c_str(),
               dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
 }
@@ -152,7 +155,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
 void addDemo(CLI::App& app, Output& out) {
   auto o = std::make_shared<DemoOptions>();
   CLI::App* sub = app.add_subcommand("demo", "Prepare and plan the bundled example aircraft (optimized, areas and none: Table 5)");
-  sub->add_option("-o,--output", o->output, "Folder for assets/, plan/, plan-areas/ and plan-none/")->capture_default_str();
+  sub->add_option("-o,--output", o->output,
+                  "Folder for assets/, plan/, plan-areas/, plan-paper-optimized/, plan-paper/, plan-none/ and render/")
+      ->capture_default_str();
   sub->add_option("--data", o->data, "Folder holding example/aircraft.obj (default: the bundled data)");
   sub->add_flag("-q,--quiet", out.quiet, "No progress on stderr");
   sub->callback([o, &out] { runDemo(*o, out); });

@@ -17,7 +17,7 @@ namespace climbcover::cli {
 namespace {
 
 struct PlanOptions {
-  std::string assets, output, order = "areas", start, spacing = "sensor";
+  std::string assets, output, order = "optimized", start, spacing = "sensor";
   double sensor_width = PlannerSettings{}.sensor_width;
   double overlap = PlannerSettings{}.overlap, clearance = PlannerSettings{}.clearance;
   int delta_j = 0;
@@ -104,7 +104,7 @@ void runPlan(const PlanOptions& o, const Output& out) {
   s.clearance = o.clearance;
   if (o.delta_j_given) s.delta_j = o.delta_j;
   const auto order = parsePlanOrder(o.order);
-  if (!order) throw InputError("--order " + o.order, "must be 'areas' (Algorithm 1, the default), 'optimized' (issue 14's tour) or 'none' (sampling order)");
+  if (!order) throw InputError("--order " + o.order, "must be 'optimized' (the cheapest tour over the areas, the default), 'areas' (Algorithm 1) or 'none' (sampling order)");
   s.order = *order;
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
@@ -170,7 +170,7 @@ void addPlan(CLI::App& app, Output& out) {
   CLI::Option* dj = sub->add_option("--delta-j", o->delta_j,
                                     "Spacing paper: segment spacing and obstacle margin in cells (overrides "
                                     "--sensor-width; smaller than the sensor's leaves room for tracking errors)");
-  sub->add_option("--order", o->order, "areas: by obstacle-bounded areas (Algorithm 1); optimized: areas in the order, entry corner and direction of the cheapest tour found (docs/ordering.md); none: in sampling order")
+  sub->add_option("--order", o->order, "optimized: areas in the order, entry corner and direction of the cheapest tour found (docs/ordering.md); areas: by obstacle-bounded areas in index order (the paper's Algorithm 1); none: in sampling order")
       ->capture_default_str();
   sub->add_option("--start", o->start,
                   "Start cell i,j (default: the first segment of the largest free region); segments the robot "

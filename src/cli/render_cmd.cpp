@@ -81,7 +81,7 @@ void run(const RenderOptions& o, const Output& out) {
     assets_dir = main_plan->assets_dir;
     // demo (and a person following it) keeps the baseline beside the plan.
     const fs::path none = input.string() + "-none";
-    if (main_plan->plan.order == PlanOrder::areas && io::isPlanFolder(none)) {
+    if (main_plan->plan.order != PlanOrder::none && io::isPlanFolder(none)) {
       try {
         none_plan = io::loadPlanFolder(none, o.assets.empty() ? fs::path() : fs::path(o.assets));
         if (!(none_plan->assets.geometry == assets->geometry) || none_plan->assets.label != assets->label) {
