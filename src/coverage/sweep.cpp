@@ -61,8 +61,11 @@ class Sweeper {
     for (int m = -k_; m <= k_; ++m) {
       Eigen::Vector3d q = p + (double(m) / k_) * half_ * y;
       if (st_.projector) q = st_.projector->project(q);
-      const Cylindrical c = skin_.frame.toCylindrical(q);
-      out[std::size_t(m + k_)] = {theta_ref + wrapPi(c.theta - theta_ref), c.axial};
+      // toCylindrical without its rho (a hypot per point; the same theta and
+      // axial, bit for bit).
+      const Eigen::Vector3d d = q - skin_.frame.origin();
+      const double theta = std::atan2(skin_.frame.ey().dot(d), skin_.frame.ex().dot(d));
+      out[std::size_t(m + k_)] = {theta_ref + wrapPi(theta - theta_ref), skin_.frame.ez().dot(d)};
     }
   }
 
@@ -176,13 +179,15 @@ class Sweeper {
     return t;
   }
 
-  // The strata [lo, hi] of `n` strata of width `w` from `base` that hold a
-  // sample whose float coordinate can lie in [v0, v1]: widened by far more
-  // than a float's rounding of the coordinate (2^-24 of it).
-  static void strata(double v0, double v1, double base, double w, int n, int& lo, int& hi) {
+  // The strata [lo, hi] of `n` strata of width 1 / `inv_w` from `base` that
+  // hold a sample whose float coordinate can lie in [v0, v1]: widened by far
+  // more than a float's rounding of the coordinate (2^-24 of it) and the
+  // reciprocal's (a multiplication instead of a division: the range only
+  // prunes, the inside test decides, so the hits are the same).
+  static void strata(double v0, double v1, double base, double inv_w, int n, int& lo, int& hi) {
     const double margin = (std::max(std::abs(v0), std::abs(v1)) + 1) * 0x1p-20;
-    lo = std::max(0, int(std::floor((v0 - margin - base) / w)));
-    hi = std::min(n - 1, int(std::floor((v1 + margin - base) / w)));
+    lo = std::max(0, int(std::floor((v0 - margin - base) * inv_w)));
+    hi = std::min(n - 1, int(std::floor((v1 + margin - base) * inv_w)));
   }
 
   void quad(const Triangle (&tri)[2], double t0, double t1) {
@@ -207,8 +212,8 @@ class Sweeper {
               th0 = std::min(th0, tri[k].th0), th1 = std::max(th1, tri[k].th1), z0 = std::min(z0, tri[k].z0),
               z1 = std::max(z1, tri[k].z1);
           // Sample coordinates are floats of the absolute theta; the box is unwrapped by `offset`.
-          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, g_.dtheta / l.n_theta, l.n_theta, a0, a1);
-          strata(z0, z1, g_.z_min + j * g_.dz, g_.dz / l.n_axial, l.n_axial, b0, b1);
+          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, l.n_theta * inv_dtheta_, l.n_theta, a0, a1);
+          strata(z0, z1, g_.z_min + j * g_.dz, l.n_axial * inv_dz_, l.n_axial, b0, b1);
           n_axial = l.n_axial;
         }
         for (int a = a0; a <= a1; ++a)
@@ -225,6 +230,7 @@ class Sweeper {
   const SweepSettings& st_;
   const GridGeometry& g_;
   double half_ = 0, gap_ = 0, travel_ = 0;
+  double inv_dtheta_ = 1 / g_.dtheta, inv_dz_ = 1 / g_.dz;
   int k_ = 1, sweep_ = -1;
   bool in_sweep_ = false;
   std::vector<float> th_, ax_;

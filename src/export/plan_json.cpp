@@ -38,9 +38,10 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
   if (options.expected) {
     const ExpectedCoverage& e = *options.expected;
     j["expected_skin_coverage"] = {{"model",
-                                    "coverage: skin samples from the grid, sensor swept along the waypoints, on "
-                                    "along runs and their turns"},
+                                    "coverage: skin samples from the grid, sensor line of 3 points swept along the "
+                                    "waypoints, on along runs and their turns"},
                                    {"sample_spacing_m", e.sample_spacing_m},
+                                   {"turn_step_deg", e.turn_step_deg},
                                    {"skin_area_m2", e.skin_area_m2},
                                    {"scanned_area_m2", e.scanned_area_m2},
                                    {"scanned_share", e.scanned_share},

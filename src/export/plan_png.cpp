@@ -206,10 +206,11 @@ std::string planPng(const GridAssets& a, const Plan& p) {
     text(canvas, e.label, {x + 30, y + 11});
   }
 
-  // Level 3 and the `up` filter: 4-5 times faster than OpenCV's level 6 with
-  // adaptive filters on this 1880 x 998 figure, 20 % larger (100 kB, not 84).
+  // Level 1 and the `up` filter: 8-9 times faster than OpenCV's level 6 with
+  // adaptive filters on this 1880 x 998 figure (level 3: 4-5 times), 32 %
+  // larger (111 kB, not 84; level 3: 105 kB). Every `plan` writes it.
   try {
-    return encodePng(canvas, 3, PngFilters::up);
+    return encodePng(canvas, 1, PngFilters::up);
   } catch (const ImageCodecError& e) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
   }

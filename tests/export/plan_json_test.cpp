@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "climbcover/coverage/skin_samples.hpp"
+#include "climbcover/coverage/summary.hpp"
+#include "climbcover/coverage/sweep.hpp"
+#include "climbcover/export/expected_coverage.hpp"
+
 #include "export_fixture.hpp"
 
 using namespace climbcover;
@@ -102,4 +109,32 @@ TEST(PlanJson, OptimizedOrderAddsTheTourAfterTheOtherKeys) {
   EXPECT_NEAR(t["connecting_cost"].get<double>(), sum, 1e-9 * (1 + sum));
   EXPECT_LE(t["lower_bound"].get<double>(), t["connecting_cost"].get<double>() + 1e-9);
   EXPECT_NEAR(t["gap"].get<double>(), sum / t["lower_bound"].get<double>() - 1.0, 1e-9);
+}
+
+// plan.json's expected coverage samples the skin every 0.1 m, sweeps turns in
+// 4-degree steps and the line as 3 points (every `plan` pays for it); the
+// oracle is the same model at `coverage`'s fine settings (0.02 m, 2 degrees,
+// 5 points) on the same plan.
+TEST(PlanJson, ExpectedCoverageAgreesWithTheFineSweep) {
+  const GridAssets a = exportAssets();
+  const Plan p = plan(a, PlannerSettings{});
+  const io::ExpectedCoverage e = io::expectedSkinCoverage(a, p.waypoints, p.sensor_width);
+  EXPECT_EQ(e.sample_spacing_m, 0.1);
+  EXPECT_EQ(e.turn_step_deg, 4.0);
+  skin::SkinSamplingSettings fine;
+  fine.spacing = 0.02;
+  fine.surface_points = false;
+  const skin::SkinSamples skin = skin::skinFromGrid(a, fine);
+  skin::SweepSettings sw;
+  sw.sensor_width = p.sensor_width;
+  sw.max_turn_rad = 2 * M_PI / 180;
+  const skin::CoverageSummary ref =
+      skin::summarize(skin, skin::countPasses(skin, skin::posesFromWaypoints(a, p.waypoints), sw).passes);
+  ASSERT_GT(ref.skin_area_m2, 0);
+  EXPECT_NEAR(e.skin_area_m2, ref.skin_area_m2, 1e-3 * ref.skin_area_m2);
+  // Measured: share 0.0002 lower, passes 0.0023 fewer on this 143 m2
+  // cylinder; a sensor 10 % narrower moves them by 0.0024 and 0.11.
+  EXPECT_NEAR(e.scanned_share, ref.scanned_share, 0.001);
+  EXPECT_NEAR(e.mean_multiplicity, ref.mean_passes_scanned, 0.01);
+  EXPECT_LT(ref.scanned_share, 1.0);  // the unreachable pocket: the comparison is not of two full scans
 }

@@ -9,6 +9,7 @@
 //       folder is written to --out (default DIR/bench-write-plan).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -82,6 +83,12 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("write/expected_coverage", [&](benchmark::State& s) {
     for (auto _ : s) benchmark::DoNotOptimize(io::expectedSkinCoverage(a, p.waypoints, p.sensor_width).skin_area_m2);
   });
+  // At the settings before issue 15's third session (0.05 m, turns in
+  // 2-degree steps, a 5-point line), for a same-run ratio.
+  benchmark::RegisterBenchmark("write/expected_coverage/previous_settings", [&](benchmark::State& s) {
+    for (auto _ : s)
+      benchmark::DoNotOptimize(io::expectedSkinCoverage(a, p.waypoints, p.sensor_width, 0.05, 2, 2).skin_area_m2);
+  });
   // Its two parts: sampling the skin (passes and areas only) and the sweep.
   benchmark::RegisterBenchmark("write/expected_coverage/skin", [&](benchmark::State& s) {
     skin::SkinSamplingSettings ss;
@@ -102,6 +109,8 @@ int main(int argc, char** argv) {
       const auto poses = skin::posesFromWaypoints(a, p.waypoints);
       skin::SweepSettings sw;
       sw.sensor_width = p.sensor_width;
+      sw.max_turn_rad = io::ExpectedCoverage{}.turn_step_deg * M_PI / 180;
+      sw.points_per_half = io::ExpectedCoverage::kPointsPerHalf;
       for (auto _ : s) benchmark::DoNotOptimize(skin::countPasses(skin, poses, sw).passes.data());
     };
   };

@@ -472,11 +472,13 @@ if bw:
       "(the expected coverage runs on a second thread inside `writePlan`, whose CPU is not in its column). "
       "`skin_with_points` and `sweep_every_sample` are the expected coverage's two parts as they were before "
       "issue 15's second session (positions and normals sampled; every sample of each cell under a triangle "
-      "tested), measured in the same run.\n")
+      "tested), measured in the same run; `expected_coverage/previous_settings` is the whole figure at the "
+      "settings before its third session (samples every 0.05 m, turns in 2-degree steps, a 5-point sensor line; "
+      "now 0.1 m, 4 degrees and 3 points).\n")
     P("| part | bytes | wall | CPU |")
     P("|---|---|---|---|")
     for name in ["write/path.csv", "write/poses.csv", "write/path.ply", "write/plan.png", "write/expected_coverage",
-                 "write/expected_coverage/skin", "write/expected_coverage/skin_with_points",
+                 "write/expected_coverage/previous_settings", "write/expected_coverage/skin", "write/expected_coverage/skin_with_points",
                  "write/expected_coverage/sweep", "write/expected_coverage/sweep_every_sample", "write/writePlan"]:
         runs = bw.get(name, [])
         if not runs:

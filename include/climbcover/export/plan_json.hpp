@@ -10,7 +10,7 @@
 //    "border_length_m", "lattice_columns" (spacing sensor),
 //    "coverage": {"free_cells", "covered_free_cells", "traversable_cells",
 //                 "covered_traversable_cells"},
-//    "expected_skin_coverage": {"model", "sample_spacing_m", "skin_area_m2",
+//    "expected_skin_coverage": {"model", "sample_spacing_m", "turn_step_deg", "skin_area_m2",
 //        "scanned_area_m2", "scanned_share", "mean_multiplicity",
 //        "area_by_passes_m2"} (written by writePlan),
 //    "planner_scan_model": {"traversable_cells", "scanned_cells",
