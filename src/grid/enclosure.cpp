@@ -10,27 +10,37 @@ namespace {
 
 // The cells of label a, closed (dilated, then eroded) by a square of
 // 2k+1 cells, theta periodic; beyond the axial ends counts as inside for
-// the erosion, so that the ends do not eat the outline.
+// the erosion, so that the ends do not eat the outline. A square is the
+// product of a row and a column segment, so each sweep runs along theta,
+// then along the axis: 2(2k+1) reads per cell rather than (2k+1)^2.
 std::vector<std::uint8_t> closedMask(const GridAssets& grid, LabelId a, int k) {
   const GridGeometry& g = grid.geometry;
   std::vector<std::uint8_t> mask(g.cells(), 0);
   for (std::size_t c = 0; c < g.cells(); ++c) mask[c] = grid.label[c] == a;
   if (k <= 0) return mask;
-  auto sweep = [&](const std::vector<std::uint8_t>& in, bool dilate) {
+  // One segment of 2k+1 cells along theta (along_theta) or the axis.
+  auto segment = [&](const std::vector<std::uint8_t>& in, bool dilate, bool along_theta) {
     std::vector<std::uint8_t> out(in.size(), 0);
     for (int i = 0; i < g.i_max; ++i)
       for (int j = 0; j < g.j_max; ++j) {
         bool any = false, all = true;
-        for (int di = -k; di <= k; ++di)
-          for (int dj = -k; dj <= k; ++dj) {
-            const int jj = j + dj;
-            const bool v = jj < 0 || jj >= g.j_max ? !dilate : in[g.index(g.wrapRow(i + di), jj)] != 0;
-            any = any || v;
-            all = all && v;
+        for (int d = -k; d <= k; ++d) {
+          bool v;
+          if (along_theta) {
+            v = in[g.index(g.wrapRow(i + d), j)] != 0;
+          } else {
+            const int jj = j + d;
+            v = jj < 0 || jj >= g.j_max ? !dilate : in[g.index(i, jj)] != 0;
           }
+          any = any || v;
+          all = all && v;
+        }
         out[g.index(i, j)] = dilate ? any : all;
       }
     return out;
+  };
+  auto sweep = [&](const std::vector<std::uint8_t>& in, bool dilate) {
+    return segment(segment(in, dilate, true), dilate, false);
   };
   return sweep(sweep(mask, true), false);
 }

@@ -13,6 +13,7 @@
 #include "climbcover/mesh/densify.hpp"
 #include "climbcover/mesh/mesh_import.hpp"
 #include "climbcover/mesh/rules.hpp"
+#include "climbcover/segment/grid_clusters.hpp"
 #include "climbcover/segment/segment_cloud.hpp"
 
 namespace climbcover {
@@ -130,10 +131,10 @@ void segmentScan(PrepareResult& r, LabelTable& labels, CylFrame& frame, const Pr
     throw InputError(input.string(), "has no label field: --segment rules needs labelled points (auto or geometry "
                                      "finds the skin and the appendages)");
   Timer t(&r.timings, "segment");
-  const Clusterer cluster = [](const std::vector<Eigen::Vector3f>& pts, double tol, std::size_t min_points) {
-    return cloud::euclideanClusters(pts, ClusterSettings{tol, min_points});
-  };
-  say(progress, "segment: no label field; finding the skin and the appendages (PCL Euclidean clustering)");
+  // Euclidean clustering on a grid: PCL's partition without its kd-tree's
+  // cost (grid_clusters.hpp).
+  const Clusterer cluster = gridClusters;
+  say(progress, "segment: no label field; finding the skin and the appendages (Euclidean clustering)");
   // A scan may see one side only: a slice is fitted from a third of its
   // sectors (a mesh is closed: half).
   SegmentSettings ss = s.segment;

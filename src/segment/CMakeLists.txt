@@ -6,6 +6,7 @@ add_library(climbcover_segment STATIC
   segment_mesh.cpp
   segment_cloud.cpp
   piece_class.cpp
+  grid_clusters.cpp
   radius_guard.cpp
 )
 target_link_libraries(climbcover_segment PUBLIC climbcover_core climbcover_mesh Eigen3::Eigen)

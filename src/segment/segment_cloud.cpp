@@ -20,6 +20,25 @@ struct CloudPiece {
   Appendage info;
 };
 
+// The hysteresis' low threshold: grow * tolerance, raised to
+// grow_noise_sds robust standard deviations (1.4826 MAD) of the skin
+// points' distances to the model, so that a noisy scan's skin does not grow
+// into its appendages' roots.
+double growThreshold(const std::vector<double>& dist, double tolerance, const CloudSegmentSettings& cs) {
+  std::vector<double> near;
+  for (double d : dist)
+    if (std::abs(d) < tolerance) near.push_back(d);
+  if (near.empty()) return cs.grow * tolerance;
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double mid = median(near);
+  for (double& d : near) d = std::abs(d - mid);
+  const double sd = 1.4826 * median(near);
+  return std::max(cs.grow * tolerance, mid + cs.grow_noise_sds * sd);
+}
+
 }  // namespace
 
 SegmentReport segmentCloud(LabelledCloud& cloud, LabelTable& labels, const CylFrame& frame, const SegmentSettings& s,
@@ -39,12 +58,12 @@ SegmentReport segmentCloud(LabelledCloud& cloud, LabelTable& labels, const CylFr
   segment_detail::begin(rep, skin, s);
 
   std::vector<double> dist(body.size());
+  for (std::size_t n = 0; n < body.size(); ++n) dist[n] = skin.distance(pts[n]);
+  const double grow = growThreshold(dist, rep.tolerance, cs);
   std::vector<Eigen::Vector3f> out_pts;
   std::vector<std::size_t> out_of;  // index into body
-  for (std::size_t n = 0; n < body.size(); ++n) {
-    dist[n] = skin.distance(pts[n]);
-    if (dist[n] > cs.grow * rep.tolerance) out_pts.push_back(cloud.points[body[n]]), out_of.push_back(n);
-  }
+  for (std::size_t n = 0; n < body.size(); ++n)
+    if (dist[n] > grow) out_pts.push_back(cloud.points[body[n]]), out_of.push_back(n);
   // Each skin point's share of the model's area: the pieces' areas, and the
   // spacing that sets the cluster tolerance. (A one-sided scan halves the
   // points, not the model: its spacing reads sqrt(2) too large, harmless.)

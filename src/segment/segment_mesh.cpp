@@ -8,25 +8,13 @@
 
 #include "climbcover/core/error.hpp"
 #include "piece_class.hpp"
+#include "climbcover/core/union_find.hpp"
 
 namespace climbcover {
 namespace {
 
 // The rule Rules::keepingUnnamed gives the parts it keeps instead of dropping.
 const char* const kKeptUnnamed = "default (kept to segment)";
-
-struct UnionFind {
-  std::vector<std::uint32_t> p;
-  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);  // smallest index is the root: deterministic
-  }
-};
 
 // Vertices at the same position (to 0.1 mm) are one vertex for
 // connectivity, also across parts and across the seams of a model's UV map.
@@ -85,6 +73,40 @@ void describe(Piece& piece, const LabelledMesh& mesh, const CylFrame& frame, con
   sums.finish(a);
 }
 
+// Hysteresis: each piece takes in the triangles of the parts being cut
+// that are joined to it and whose farthest vertex is beyond `low`, breadth
+// first from all pieces at once (a triangle goes to the piece that reaches
+// it first; pieces in their sorted order, so the result is deterministic).
+// Never into another piece or a bump (appendage triangles), so pieces stay
+// apart and a belly fairing beside a wing root stays skin; the class was
+// decided on the seeds alone.
+void growRoots(std::vector<Piece>& pieces, const LabelledMesh& mesh, const std::vector<bool>& cut,
+               const std::vector<std::uint8_t>& appendage, const std::vector<double>& dist,
+               const std::vector<std::uint32_t>& weld, double low) {
+  const std::size_t nf = mesh.faces.size();
+  std::vector<std::vector<std::uint32_t>> faces_of(mesh.vertices.size());  // candidates per welded vertex
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!cut[mesh.face_part[f]] || appendage[f]) continue;
+    const auto& t = mesh.faces[f];
+    if (std::max({dist[t[0]], dist[t[1]], dist[t[2]]}) <= low) continue;
+    for (std::uint32_t v : t) faces_of[weld[v]].push_back(std::uint32_t(f));
+  }
+  std::vector<std::uint8_t> taken(nf, 0);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> queue;  // (face, piece)
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    for (std::uint32_t f : pieces[k].faces) queue.emplace_back(f, std::uint32_t(k));
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    const auto [f, k] = queue[h];
+    for (std::uint32_t v : mesh.faces[f])
+      for (std::uint32_t g : faces_of[weld[v]]) {
+        if (taken[g]) continue;
+        taken[g] = 1;
+        pieces[k].faces.push_back(g);
+        queue.emplace_back(g, k);
+      }
+  }
+}
+
 }  // namespace
 
 SegmentMode parseSegmentMode(const std::string& text) {
@@ -134,7 +156,6 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
     appendage[f] = std::max({dist[t[0]], dist[t[1]], dist[t[2]]}) > rep.tolerance;
   }
   const std::vector<std::uint32_t> weld = weldIds(mesh.vertices);
-
   // Auto mode: a named part is cut only when it carries a significant piece.
   std::vector<bool> cut = segmentable;
   if (s.mode == SegmentMode::kAuto) {
@@ -158,6 +179,7 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   }
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const Piece& a, const Piece& b) { return a.info.area > b.info.area; });
+  if (s.root_grow < 1 && !pieces.empty()) growRoots(pieces, mesh, cut, appendage, dist, weld, s.root_grow * rep.tolerance);
 
   const std::size_t original_parts = mesh.parts.size();
   auto newPart = [&](const MeshPart& from, const std::string& name, LabelId l, const std::string& rule) {

@@ -179,3 +179,48 @@ TEST(FillEnclosed, ClosingBridgesAScansGappedOutlineAndOnlyWhenAsked) {
   fillEnclosed(ring_closed, 1);
   EXPECT_EQ(text(ring), text(ring_closed));
 }
+
+// The separable closing (rows, then columns) against the square's
+// definition, cell by cell: fillEnclosed(g, k) must equal fillEnclosed on
+// g with its closing by a (2k+1)^2 square drawn in (closing only adds
+// cells, so its cells are the wall either way). Random wing cells, theta
+// periodic (the square wraps the seam), the axial ends inside for the
+// erosion.
+TEST(FillEnclosed, SeparableClosingEqualsTheSquaresDefinition) {
+  std::uint32_t seed = 17;
+  auto next = [&] { return (seed = seed * 1664525u + 1013904223u) >> 8; };
+  for (const int k : {1, 2, 3}) {
+    const GridGeometry g = GridGeometry::ring(23, 31, 0.24);
+    GridAssets a;
+    a.resize(g);
+    for (std::size_t c = 0; c < g.cells(); ++c) {
+      a.label[c] = next() % 7 == 0 ? label::kWing : label::kFuselage;
+      a.radius[c] = 3.0f;
+    }
+    GridAssets square = a;
+    std::vector<std::uint8_t> dilated(g.cells(), 0);
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j)
+        for (int di = -k; di <= k; ++di)
+          for (int dj = -k; dj <= k; ++dj) {
+            const int jj = j + dj;
+            if (jj >= 0 && jj < g.j_max && a.label[g.index(g.wrapRow(i + di), jj)] == label::kWing) dilated[g.index(i, j)] = 1;
+          }
+    std::size_t added = 0;
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j) {
+        bool all = true;
+        for (int di = -k; di <= k; ++di)
+          for (int dj = -k; dj <= k; ++dj) {
+            const int jj = j + dj;
+            all = all && (jj < 0 || jj >= g.j_max || dilated[g.index(g.wrapRow(i + di), jj)]);
+          }
+        const std::size_t c = g.index(i, j);
+        if (all && square.label[c] != label::kWing) square.label[c] = label::kWing, ++added;
+      }
+    ASSERT_GT(added, 0u) << "the case has gaps to close (k " << k << ")";
+    fillEnclosed(a, k);
+    fillEnclosed(square, 0);
+    EXPECT_EQ(text(a), text(square)) << "k " << k;
+  }
+}

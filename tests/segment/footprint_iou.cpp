@@ -39,4 +39,20 @@ double attachedIoU(const GridAssets& a, const GridAssets& b, const Eigen::Isomet
   return uni ? double(inter) / double(uni) : 1.0;
 }
 
+GridAssets visibleFootprints(const GridAssets& grid, const LabelledCloud& cloud, UnfoldSettings settings,
+                             double hidden) {
+  const GridGeometry& g = grid.geometry;
+  LabelledCloud seen = cloud;
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    if (!attachedObstacle(grid, seen.labels[k])) continue;
+    const Cylindrical q = grid.frame.toCylindrical(seen.points[k].cast<double>());
+    const int j = g.colOf(q.axial);
+    if (j < 0 || j >= g.j_max) continue;
+    const float r = grid.radius[g.index(g.rowOf(q.theta), j)];
+    if (std::isfinite(r) && q.rho < double(r) - hidden) seen.labels[k] = label::kEmpty;
+  }
+  settings.z_range = {g.z_min, g.z_min + g.dz * g.j_max};
+  return unfold(seen, grid.frame, grid.labels, settings).grid;
+}
+
 }  // namespace climbcover::test

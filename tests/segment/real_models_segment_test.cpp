@@ -14,12 +14,13 @@
 #include "footprint_iou.hpp"
 
 #include "../support/sanitized.hpp"
+#include "../support/source_dir.hpp"
 
 using namespace climbcover;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSrc = CLIMBCOVER_SOURCE_DIR;
+using testsupport::kSrc;
 
 PrepareSettings settings(SegmentMode mode, const fs::path& rules = {}) {
   PrepareSettings s;
@@ -59,13 +60,15 @@ void namedPartsCase(const Named& n, double min_iou) {
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// Not yet the 0.85: 0.62 on this coarse grid, 0.61 at the paper's
-// (0.49 before a compact piece short of bump_reach, the stowed refuelling
-// boom, became an obstacle instead of skin). What is left is the outline of
-// thin footprints, a cell either way, and on this grid the rules' boom
-// footprint: with attach_tol 0.72 m the boom, lying along the narrow tail
-// cone, is "within" the skin all round it. Held so that it does not get worse.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.58); }
+// Not yet the 0.85: 0.710 on this coarse grid, 0.748 at the paper's
+// (0.61 before the pieces grew into their roots' near-skin triangles,
+// SegmentSettings::root_grow; 0.49 before a compact piece short of
+// bump_reach, the stowed refuelling boom, became an obstacle instead of
+// skin). What is left is the outline of thin footprints, a cell either way,
+// and on this grid the rules' boom footprint: with attach_tol 0.72 m the
+// boom, lying along the narrow tail cone, is "within" the skin all round
+// it. Held so that it does not get worse.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.68); }
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 
@@ -86,6 +89,8 @@ TEST_P(OnePiece, SkinIsSmoothAndRootsAreObstacles) {
   const GridAssets& g = r.assets.grid;
   EXPECT_TRUE(r.guard.ok()) << r.guard.warning();
   EXPECT_LE(r.guard.max_jump, 1.0);
+  std::printf("%s: largest neighbour jump %.2f m, %zu pairs over 1 m, %zu appendages\n", name.c_str(),
+              r.guard.max_jump, r.guard.jump_pairs, r.segmentation.pieces.size());
   // Wing roots on both sides (below the horizontal or at it), the fin on top.
   std::size_t wing_left = 0, wing_right = 0, fin = 0;
   for (std::size_t c = 0; c < g.geometry.cells(); ++c) {

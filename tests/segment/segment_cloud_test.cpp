@@ -3,9 +3,12 @@
 // moved off the axes, must give the attached obstacles of the labelled mesh.
 #include "climbcover/segment/segment_cloud.hpp"
 
+#include "climbcover/segment/grid_clusters.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -20,16 +23,20 @@
 #include "../prepare/test_meshes.hpp"
 
 #include "../support/sanitized.hpp"
+#include "../support/source_dir.hpp"
 
 using namespace climbcover;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSrc = CLIMBCOVER_SOURCE_DIR;
+using testsupport::kSrc;
 
 const Clusterer kPcl = [](const std::vector<Eigen::Vector3f>& p, double tol, std::size_t min_points) {
   return cloud::euclideanClusters(p, ClusterSettings{tol, min_points});
 };
+
+// prepare's clusterer.
+const Clusterer kGrid = gridClusters;
 
 // A gaussian from a generator that is the same on every platform (the
 // standard distributions are not specified bit for bit).
@@ -73,7 +80,7 @@ std::vector<LabelId> segmentLabels(LabelledCloud c) {
   const CylFrame frame = chooseFrame(c, labels, FrameSettings{});
   SegmentSettings s;
   s.skin.min_filled = s.skin.bins / 3;  // as prepare does for scans
-  segmentCloud(c, labels, frame, s, kPcl);
+  segmentCloud(c, labels, frame, s, kGrid);
   return c.labels;
 }
 
@@ -104,6 +111,39 @@ void expectWingFinAndStrays(const LabelledCloud& c, std::size_t min_wing, std::s
   EXPECT_EQ(strays, strays_expected);
 }
 }  // namespace
+
+// The grid's clustering against PCL's (the oracle) point for point: chains
+// of noisy blobs with gaps near the tolerance, small clusters dropped by
+// min_points, and an extent so large that the grid's cells are wider than
+// the tolerance.
+TEST(GridClusters, SamePartitionAsPclsEuclideanClustering) {
+  Noise noise;
+  for (int round = 0; round < 4; ++round) {
+    std::vector<Eigen::Vector3f> pts;
+    for (int blob = 0; blob < 40; ++blob) {
+      const Eigen::Vector3d c(noise.uniform() * 6, noise.uniform() * 6, noise.uniform() * 2);
+      const int count = 1 + int(noise.uniform() * 80);
+      for (int k = 0; k < count; ++k)
+        pts.push_back((c + Eigen::Vector3d(noise.gauss(0.04), noise.gauss(0.04), noise.gauss(0.04))).cast<float>());
+    }
+    for (double x = 0; x < 8; x += 0.09 + 0.03 * round) pts.emplace_back(float(x), 7.0f, 1.0f);  // a line, gaps near tol
+    if (round == 3) pts.emplace_back(4.0e6f, -3.0e6f, 1.0e6f), pts.emplace_back(4.0e6f, -3.0e6f, 1.00001e6f);
+    for (const double tol : {0.05, 0.1, 0.14}) {
+      for (const std::size_t min_points : {std::size_t(1), std::size_t(10)}) {
+        const std::vector<std::int32_t> grid = gridClusters(pts, tol, min_points);
+        const std::vector<std::int32_t> pcl = kPcl(pts, tol, min_points);
+        ASSERT_EQ(grid.size(), pts.size());
+        std::size_t differ = 0;
+        for (std::size_t k = 0; k < pts.size(); ++k) differ += grid[k] != pcl[k];
+        EXPECT_EQ(differ, 0u) << "round " << round << ", tolerance " << tol << ", min_points " << min_points;
+        const std::int32_t clusters = *std::max_element(pcl.begin(), pcl.end()) + 1;
+        EXPECT_GT(clusters, 3) << "the case separates clusters";
+        EXPECT_LT(std::size_t(clusters), pts.size() / 2) << "the case joins points";
+      }
+    }
+  }
+  EXPECT_TRUE(gridClusters({}, 0.1, 1).empty());
+}
 
 TEST(SegmentCloud, FindsWingFinAndStraysOfASyntheticScan) { expectWingFinAndStrays(syntheticScan(0.1), 1000, 300, 3); }
 
@@ -136,12 +176,12 @@ TEST(SegmentCloud, RefusesTooFewPointsAndWhatIsNoFuselage) {
   LabelledCloud ten;
   for (int k = 0; k < 10; ++k) ten.points.emplace_back(float(k), 0.0f, 0.0f);
   ten.labels.assign(10, label::kFuselage);
-  EXPECT_THROW(segmentCloud(ten, labels, CylFrame{}, scan, kPcl), InputError);
+  EXPECT_THROW(segmentCloud(ten, labels, CylFrame{}, scan, kGrid), InputError);
   LabelledCloud plate;  // a wing alone: no closed section
   for (double x = 0; x < 10; x += 0.1)
     for (double z = 0; z < 10; z += 0.1) plate.points.emplace_back(float(x), 0.0f, float(z));
   plate.labels.assign(plate.size(), label::kFuselage);
-  EXPECT_THROW(segmentCloud(plate, labels, chooseFrame(plate, labels, FrameSettings{}), scan, kPcl),
+  EXPECT_THROW(segmentCloud(plate, labels, chooseFrame(plate, labels, FrameSettings{}), scan, kGrid),
                InputError);
   LabelledCloud ball;  // a sphere: closed sections, but no longer than wide
   for (double u = 0.05; u < M_PI; u += 0.05)
@@ -149,7 +189,7 @@ TEST(SegmentCloud, RefusesTooFewPointsAndWhatIsNoFuselage) {
       ball.points.emplace_back(float(3 * std::cos(u)), float(3 * std::sin(u) * std::cos(v)), float(3 * std::sin(u) * std::sin(v)));
   ball.labels.assign(ball.size(), label::kFuselage);
   try {
-    segmentCloud(ball, labels, chooseFrame(ball, labels, FrameSettings{}), scan, kPcl);
+    segmentCloud(ball, labels, chooseFrame(ball, labels, FrameSettings{}), scan, kGrid);
     ADD_FAILURE() << "a sphere segmented";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("diameters long"), std::string::npos) << e.what();
@@ -205,12 +245,23 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   ASSERT_TRUE(scan.segmentation.changed);
   const double iou = test::attachedIoU(truth.assets.grid, scan.assets.grid, move);
   std::printf("example scan (2 mm noise, moved): attached-obstacle IoU vs the labelled mesh %.3f\n", iou);
-  // Measured 0.62 here, 0.78 at the full size: short of the 0.85,
-  // because the mesh's footprints include the wing where it runs hidden
-  // under the belly fairing within attach_tol (0.72 m on this grid), which
-  // no scan of the outside can see (docs/segmentation.md). Held so that it
-  // does not get worse.
-  EXPECT_GE(iou, full ? 0.75 : 0.55);
+  // The fair comparison: the mesh's footprints as a scan of the outside
+  // can see them. The mesh's wing runs on under the belly fairing, within
+  // attach_tol below its skin; without the attached points deeper than
+  // 5 cm under their cell's skin the footprints are where the parts meet
+  // the visible skin (the IoU is 0.857 for 1 to 5 cm, docs/segmentation.md).
+  const GridAssets seen = test::visibleFootprints(truth.assets.grid, truth.cloud, s.unfold, 0.05);
+  const double iou_seen = test::attachedIoU(seen, scan.assets.grid, move);
+  const double hidden_share = 1 - test::attachedIoU(truth.assets.grid, seen);
+  std::printf("  against the mesh's visible footprints %.3f (the hidden part: %.1f %% of the mesh's)\n", iou_seen,
+              100 * hidden_share);
+  // Measured 0.857 at the full size (the 0.85), 0.80 on the CI
+  // grid, whose 0.72 m cells put every outline a large share of a cell
+  // either way. Against the whole mesh footprints, hidden part included:
+  // 0.80 and 0.63, held so that they do not get worse.
+  EXPECT_GE(iou_seen, full ? 0.85 : 0.78);
+  EXPECT_GE(iou, full ? 0.78 : 0.60);
+  EXPECT_GT(hidden_share, full ? 0.05 : 0.2) << "the mesh's footprints do include wing hidden under the skin";
   EXPECT_TRUE(scan.guard.ok()) << scan.guard.warning();
   // With --segment rules a scan without labels is refused, naming the file.
   ss.segment.mode = SegmentMode::kRules;

@@ -28,6 +28,7 @@
 #include "climbcover/mesh/mesh_import.hpp"
 #include "climbcover/mesh/rules.hpp"
 #include "climbcover/prepare/prepare.hpp"
+#include "climbcover/segment/grid_clusters.hpp"
 #include "climbcover/segment/segment_cloud.hpp"
 
 namespace fs = std::filesystem;
@@ -135,9 +136,10 @@ void pcaNormalsBench(benchmark::State& state, Size* s) {
 }
 
 // What prepare adds for a scan without labels (segment_cloud.hpp): the
-// skin model, the hysteresis and PCL's Euclidean clustering, on the dense
-// cloud with its labels taken away (the frame fitted to all of it).
-void scanSegmentBench(benchmark::State& state, Size* s) {
+// skin model, the hysteresis, the Euclidean clustering (prepare's grid one,
+// or PCL's) and the frame fitted again to the skin, on the dense cloud with
+// its labels taken away (the first frame fitted to all of it).
+void scanSegmentWith(benchmark::State& state, Size* s, const Clusterer& cluster) {
   DenseMesh& d = dense(*s);
   LabelledCloud scan;
   scan.points = d.cloud.points;
@@ -146,15 +148,23 @@ void scanSegmentBench(benchmark::State& state, Size* s) {
   const CylFrame frame = chooseFrame(scan, labels, s->settings.frame);
   SegmentSettings ss = s->settings.segment;
   ss.skin.min_filled = ss.skin.bins / 3;  // as prepare sets it for scans
-  const Clusterer cluster = [](const std::vector<Eigen::Vector3f>& p, double tol, std::size_t min_points) {
-    return euclideanClusters(p, ClusterSettings{tol, min_points});
-  };
   for (auto _ : state) {
     LabelledCloud c = scan;
     SegmentReport r = segmentCloud(c, labels, frame, ss, cluster);
+    // and the frame fitted again to the skin alone, as prepare's segment step does
+    CylFrame refit = chooseFrame(c, labels, s->settings.frame);
     benchmark::DoNotOptimize(r.pieces.data());
+    benchmark::DoNotOptimize(refit);
   }
   setCells(state, *s);
+}
+
+// prepare's clustering (grid_clusters.hpp) and PCL's, the same partition.
+void scanSegmentBench(benchmark::State& state, Size* s) { scanSegmentWith(state, s, gridClusters); }
+void scanSegmentPclBench(benchmark::State& state, Size* s) {
+  scanSegmentWith(state, s, [](const std::vector<Eigen::Vector3f>& p, double tol, std::size_t min_points) {
+    return euclideanClusters(p, ClusterSettings{tol, min_points});
+  });
 }
 
 void unfoldBench(benchmark::State& state, Size* s) {
@@ -244,6 +254,11 @@ int main(int argc, char** argv) {
             ->MinTime(0.01)
             ->Repetitions(quick ? 1 : 3);
         benchmark::RegisterBenchmark(("scan_segment/" + p->name).c_str(), scanSegmentBench, p)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->MinTime(0.01)
+            ->Repetitions(quick ? 1 : 5);
+        benchmark::RegisterBenchmark(("scan_segment_pcl/" + p->name).c_str(), scanSegmentPclBench, p)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime()
             ->MinTime(0.01)

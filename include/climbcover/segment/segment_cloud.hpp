@@ -44,8 +44,16 @@ struct CloudSegmentSettings {
   // connected to it. A mesh's triangles that cross the tolerance carry
   // their root down to the skin; the points of a scan's root band, between
   // the skin and the tolerance, would otherwise stay skin and the footprint
-  // shrink to the ring where the appendage leaves the band.
-  double grow = 0.3;
+  // shrink to the ring where the appendage leaves the band. The low
+  // threshold is grow * tolerance or, if higher, grow_noise_sds robust
+  // standard deviations of the skin points' distances to the model above
+  // their median: above the scan's noise, so that the skin does not grow
+  // into the appendages, and as low as the noise allows, so that a root's
+  // thin trailing edge, a few centimetres off the skin, is appendage (the
+  // example scan: 5.8 mm sd, threshold 17 mm; at 0.3 * tolerance, 42 mm,
+  // the roots' trailing edges stayed skin, IoU 0.84 rather than 0.86).
+  double grow = 0.1;
+  double grow_noise_sds = 3.0;
 };
 
 // Segments the points labelled fuselage of `cloud` (all of a scan's) in

@@ -50,6 +50,15 @@ struct SegmentSettings {
   // above them). A compact solid as short (a stowed boom, an antenna) is an
   // obstacle when clear of twice the tolerance (piece_class.cpp).
   double bump_reach = 0.25;
+  // Hysteresis (relative to the tolerance), as for scans: a piece takes in
+  // the triangles joined to it (shared vertices, welded) whose farthest
+  // vertex is beyond this, so that the triangles of a thin root that stay
+  // within the tolerance (a stabilizer's trailing edge meeting the tail
+  // cone) go with it rather than become skin; 1: none. The A330-MRTT with
+  // names ignored: IoU 0.61 without, 0.748 at 0.3, 0.752 at 0.2, 0.797 at
+  // 0.1; at 0.1 the 787's fin merged into another piece, at 0 the pieces
+  // chained into the skin (0.22). 0.3 keeps a margin from both.
+  double root_grow = 0.3;
   SkinModelSettings skin;
 };
 
