@@ -8,6 +8,7 @@
 // and of the two spacings; the figures of `render` -> DIR/render.
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
@@ -78,6 +79,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
     const char* folder;
     const char* name;
   };
+  // The expected coverage's skin samples, once for the five plans (taken beside the first).
+  const std::shared_future<std::shared_ptr<const skin::SkinSamples>> expected_skin =
+      std::async(std::launch::async, [&] { return io::expectedCoverageSkin(prepared.assets.grid); }).share();
   for (const Variant& v : {Variant{PlanSpacing::paper, PlanOrder::optimized, "plan-paper-optimized", "paper: optimized order"},
                            Variant{PlanSpacing::paper, PlanOrder::areas, "plan-paper", "paper: sorting by areas"},
                            Variant{PlanSpacing::paper, PlanOrder::none, "plan-none", "paper: without sorting"},
@@ -92,8 +96,9 @@ void runDemo(const DemoOptions& o, const Output& out) {
     const Plan p = plan(prepared.assets.grid, s);
     io::PlanOutputOptions po;
     po.assets_dir = dir / "assets";
+    po.skin = expected_skin;
     io::writePlan(target, prepared.assets.grid, p, po);
-    rows.push_back({v.name, p.stats, io::expectedSkinCoverage(prepared.assets.grid, p.waypoints, p.sensor_width)});
+    rows.push_back({v.name, p.stats, io::expectedSkinCoverage(*expected_skin.get(), prepared.assets.grid, p.waypoints, p.sensor_width)});
     plans.push_back(p);
   }
   out.progress("demo: render -> " + (dir / "render").string());

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 
 #include "climbcover/core/error.hpp"
+#include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/io/assets_io.hpp"
@@ -113,6 +115,10 @@ void runPlan(const PlanOptions& o, const Output& out) {
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;
   const io::AssetsFile a = io::readAssets(o.assets, limits);
+  // plan.json's expected coverage sweeps skin samples that depend on the
+  // assets alone: taken on a second core while the planner runs.
+  io::PlanOutputOptions po;
+  po.skin = std::async(std::launch::async, [&a] { return io::expectedCoverageSkin(a.grid); }).share();
   out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
                " cells");
   // The planner names problems of the grid itself "assets"; the user needs
@@ -135,7 +141,6 @@ void runPlan(const PlanOptions& o, const Output& out) {
                  o.assets.c_str(), guard.warning().c_str());
   out.progress("write: " + o.output);
   const auto t0 = std::chrono::steady_clock::now();
-  io::PlanOutputOptions po;
   po.timings = o.timings;
   po.assets_dir = o.assets;
   io::writePlan(o.output, a.grid, p, po);

@@ -10,7 +10,8 @@ add_library(climbcover_coverage STATIC
   skin_mesh.cpp
   coverage_json.cpp
 )
-target_link_libraries(climbcover_coverage PUBLIC climbcover_core PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(climbcover_coverage PUBLIC climbcover_core PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(climbcover_coverage PRIVATE OpenMP::OpenMP_CXX)
 else()

@@ -5,7 +5,9 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "climbcover/core/error.hpp"
 
@@ -37,10 +39,14 @@ struct Point2 {
 
 class Sweeper {
  public:
-  Sweeper(const SkinSamples& skin, const SweepSettings& st) : skin_(skin), st_(st), g_(skin.geometry) {
+  // `dry`: only the travel, the sweep count and the scanning distance are
+  // kept (the state a second thread starts from), no sample is tested.
+  Sweeper(const SkinSamples& skin, const SweepSettings& st, bool dry = false)
+      : skin_(skin), st_(st), g_(skin.geometry), dry_(dry) {
     half_ = st.sensor_width / 2;
     k_ = std::max(1, st.points_per_half);
     gap_ = st.pass_gap > 0 ? st.pass_gap : half_;
+    if (dry_) return;
     th_.resize(skin.size());
     ax_.resize(skin.size());
     for (std::size_t n = 0; n < skin.size(); ++n) {
@@ -90,6 +96,11 @@ class Sweeper {
       ++sweep_;
       in_sweep_ = true;
     }
+    if (dry_) {
+      for (int k = 1; k <= steps; ++k) travel_ += dist / steps + std::abs(phi) / steps * half_;
+      result_.scanning_travel_m += dist;
+      return;
+    }
     const double theta_ref = skin_.frame.toCylindrical(a.position).theta;
     footprint(a.position, na, ta, theta_ref, prev_);
     for (int k = 1; k <= steps; ++k) {
@@ -105,6 +116,16 @@ class Sweeper {
       std::swap(prev_, next_);
     }
     result_.scanning_travel_m += dist;
+  }
+
+  // Continues from where `before` (a dry sweeper over the motions before
+  // this one's first) stopped: the same travel, sweep number and scanning
+  // distance as one sweeper over the whole path would have there.
+  void resumeFrom(const Sweeper& before) {
+    travel_ = before.travel_;
+    sweep_ = before.sweep_;
+    in_sweep_ = before.in_sweep_;
+    result_.scanning_travel_m = before.result_.scanning_travel_m;
   }
 
   SweepResult take() {
@@ -229,6 +250,7 @@ class Sweeper {
   const SkinSamples& skin_;
   const SweepSettings& st_;
   const GridGeometry& g_;
+  bool dry_ = false;
   double half_ = 0, gap_ = 0, travel_ = 0;
   double inv_dtheta_ = 1 / g_.dtheta, inv_dz_ = 1 / g_.dz;
   int k_ = 1, sweep_ = -1;
@@ -299,10 +321,52 @@ std::vector<SensorPose> posesFromWaypoints(const GridAssets& assets, const std::
 
 SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& poses, const SweepSettings& settings) {
   checkWidth(skin, settings.sensor_width);
-  Sweeper sweeper(skin, settings);
-  for (std::size_t n = 0; n + 1 < poses.size(); ++n)
-    sweeper.motion(poses[n], poses[n + 1], settings.always_on || poses[n].scan);
-  return sweeper.take();
+  const auto scan = [&](std::size_t n) { return settings.always_on || poses[n].scan; };
+  const std::size_t motions = poses.size() > 1 ? poses.size() - 1 : 0;
+  // Two threads: cut at the first motion with the sensor off from the
+  // middle on (a sweep never spans it). None, or a short path: one thread.
+  std::size_t cut = motions;
+  if (settings.threads > 1 && motions >= 64)
+    for (std::size_t n = motions / 2; n < motions; ++n)
+      if (!scan(n)) {
+        cut = n;
+        break;
+      }
+  const auto run = [&](Sweeper& s, std::size_t from, std::size_t to) {
+    for (std::size_t n = from; n < to; ++n) s.motion(poses[n], poses[n + 1], scan(n));
+  };
+  if (cut == motions) {
+    Sweeper sweeper(skin, settings);
+    run(sweeper, 0, motions);
+    return sweeper.take();
+  }
+  Sweeper first(skin, settings);
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      run(first, 0, cut);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  SweepResult second;
+  try {
+    Sweeper dry(skin, settings, true);
+    run(dry, 0, cut);
+    Sweeper rest(skin, settings);
+    rest.resumeFrom(dry);
+    run(rest, cut, motions);
+    second = rest.take();
+  } catch (...) {
+    worker.join();
+    throw;
+  }
+  worker.join();
+  if (failure) std::rethrow_exception(failure);
+  SweepResult a = first.take();
+  for (std::size_t k = 0; k < second.passes.size(); ++k)
+    second.passes[k] = std::uint16_t(std::min<unsigned>(65535u, unsigned(a.passes[k]) + second.passes[k]));
+  return second;  // its sweeps and scanning travel continue the first part's
 }
 
 }  // namespace climbcover::skin

@@ -28,7 +28,9 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
   // same bytes, less wall time on a machine with a free core
   // (docs/performance.md, "Writes"). future::get() rethrows its errors.
   std::future<ExpectedCoverage> expected = std::async(std::launch::async, [&] {
-    return expectedSkinCoverage(assets, plan.waypoints, plan.sensor_width);
+    const std::shared_ptr<const skin::SkinSamples> skin =
+        options.skin.valid() ? options.skin.get() : expectedCoverageSkin(assets);
+    return expectedSkinCoverage(*skin, assets, plan.waypoints, plan.sensor_width);
   });
   const std::string csv = pathCsv(assets.geometry, plan);
   const std::string png = planPng(assets, plan);

@@ -341,5 +341,39 @@ TEST(SweepCounter, SamplesWithoutSurfacePointsCountTheSamePasses) {
   EXPECT_EQ(countPasses(full, poses, st).passes, countPasses(lean, poses, st).passes);
 }
 
+// Two threads (plan.json's expected coverage) count what one does: the
+// path is cut at a motion with the sensor off past its middle and the
+// second part resumes with the first part's travel and sweep count. A
+// boustrophedon of overlapping strips, some swept twice on either side of
+// the cut, and turns in place, so that samples are hit in both parts.
+TEST(SweepCounter, TwoThreadsCountWhatOneCounts) {
+  const Radius r = [](double z) { return 1.0 + 0.15 * z; };
+  const Hatch h{-0.4, 0.1, 1.0, 1.6};
+  const GridAssets a = revolution(90, 24, 0.125, r, &h);
+  std::vector<SensorPose> poses;
+  for (int k = 0; k < 12; ++k) {
+    const double z = 0.3 + 0.2 * (k % 7);  // strips 0.2 m apart under a 0.8 m line, then over again
+    if (k % 2) arc(poses, a, r, z, 2.0, -1.5, 30);
+    else arc(poses, a, r, z, -1.5, 2.0, 30);
+  }
+  const SkinSamples skin = skinFromGrid(a, {0.03, 1});
+  SweepSettings one;
+  one.sensor_width = kWidth;
+  SweepSettings two = one;
+  two.threads = 2;
+  const SweepResult serial = countPasses(skin, poses, one), split = countPasses(skin, poses, two);
+  ASSERT_EQ(serial.passes.size(), split.passes.size());
+  std::size_t differ = 0, twice = 0;
+  for (std::size_t n = 0; n < serial.passes.size(); ++n) {
+    differ += serial.passes[n] != split.passes[n];
+    twice += serial.passes[n] >= 3;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(twice, skin.size() / 20);  // the strips overlap: samples counted in both parts
+  EXPECT_EQ(serial.sweeps, split.sweeps);
+  EXPECT_EQ(serial.sweeps, 12u);
+  EXPECT_EQ(serial.scanning_travel_m, split.scanning_travel_m);  // bit for bit: the same sums in the same order
+}
+
 }  // namespace
 }  // namespace climbcover::skin

@@ -60,7 +60,12 @@ struct SweepSettings {
   int points_per_half = 2;    // K above
   double max_turn_rad = 0.035;  // 2 degrees
   double pass_gap = 0;          // m; 0: half the sensor width
-  const SkinProjector* projector = nullptr;  // null: radial projection
+  const SkinProjector* projector = nullptr;  // null: radial projection (a projector must be safe to call from two threads)
+  // Threads that sweep parts of the path (1 or 2). The path is cut at a
+  // motion with the sensor off; the second part starts from the state the
+  // first would leave (travel, sweep count), so the passes are those of one
+  // thread, bit for bit.
+  unsigned threads = 1;
 };
 
 struct SweepResult {

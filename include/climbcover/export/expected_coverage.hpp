@@ -14,10 +14,15 @@
 // curvature less than a millimetre. The real check is `climbcover coverage`.
 #pragma once
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "climbcover/core/grid.hpp"
 #include "climbcover/plan/waypoint.hpp"
+
+namespace climbcover::skin {
+struct SkinSamples;
+}
 
 namespace climbcover::io {
 
@@ -37,6 +42,17 @@ struct ExpectedCoverage {
 // function and the coverage namespace cannot meet in one translation unit.
 ExpectedCoverage expectedSkinCoverage(const GridAssets& assets, const std::vector<Waypoint>& waypoints,
                                       double sensor_width, double sample_spacing_m = ExpectedCoverage::kSampleSpacing,
+                                      double turn_step_deg = ExpectedCoverage::kTurnStepDeg,
+                                      int points_per_half = ExpectedCoverage::kPointsPerHalf);
+
+// The same in two steps. The skin samples depend on the assets alone, so
+// `plan` takes them on a second thread while it plans, and `demo` once for
+// all its plans; the sweep then runs on two threads (skin::SweepSettings::
+// threads). The same figures as the call above, bit for bit.
+std::shared_ptr<const skin::SkinSamples> expectedCoverageSkin(
+    const GridAssets& assets, double sample_spacing_m = ExpectedCoverage::kSampleSpacing);
+ExpectedCoverage expectedSkinCoverage(const skin::SkinSamples& skin, const GridAssets& assets,
+                                      const std::vector<Waypoint>& waypoints, double sensor_width,
                                       double turn_step_deg = ExpectedCoverage::kTurnStepDeg,
                                       int points_per_half = ExpectedCoverage::kPointsPerHalf);
 

@@ -4,10 +4,16 @@
 // files (plan.json leaves out the timings unless asked, see plan_json.hpp).
 #pragma once
 #include <filesystem>
+#include <future>
+#include <memory>
 
 #include "climbcover/export/plan_json.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/plan/planner.hpp"
+
+namespace climbcover::skin {
+struct SkinSamples;
+}
 
 namespace climbcover::io {
 
@@ -17,6 +23,10 @@ struct PlanOutputOptions {
   // records it relative to the plan folder, with its grid.json's sha256, so
   // that render and track can find the assets again (plan_folder.hpp).
   std::filesystem::path assets_dir;
+  // The expected coverage's skin samples (expectedCoverageSkin on the same
+  // assets), when the caller has taken them already or is taking them on
+  // another thread; else writePlan samples the skin itself.
+  std::shared_future<std::shared_ptr<const skin::SkinSamples>> skin;
 };
 
 inline constexpr const char* kPathCsvFile = "path.csv";
