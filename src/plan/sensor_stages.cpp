@@ -1,8 +1,6 @@
 #include "sensor_stages.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "climbcover/plan/clearance.hpp"
 #include "large_buffer.hpp"
@@ -61,10 +59,6 @@ void sensorStatistics(const GridAssets& a, Plan& p, SensorFootprint& fp) {
     if (!p.grids.traversable[k]) continue;
     ++cells;
     if (scanned[k]) ++hit, scans += scanned[k];
-    else if (std::getenv("CC_DEBUG")) {
-      const CellIndex c = g.cell(k);
-      std::fprintf(stderr, "unscanned %d %d free=%d region=%d\n", c.i, c.j, int(p.grids.free[k]), p.grids.region[k]);
-    }
   }
   p.stats.model_traversable_cells = cells;
   p.stats.model_scanned_cells = hit;
