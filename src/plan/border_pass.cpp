@@ -141,6 +141,9 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
   std::vector<std::uint32_t> seen;  // per cell, the last target it was a candidate of
   std::vector<double> column_rate;  // per column, the most columns per metre a line from its region cells crosses
   std::vector<std::uint8_t> full;   // per column of the disc: may a cell off the target's row hit it?
+  // Per column, the least and most (cm / rm)^2 of its region cells: the rows
+  // per column of a diagonal line from such a cell (see the band below).
+  std::vector<double> slope_lo, slope_hi;
   std::uint32_t generation = 0;
   for (int j = 0; j < g.j_max; ++j)
     for (int i = 0; i < g.i_max; ++i) {
@@ -159,6 +162,15 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
           const double r = max_rm[c];
           column_rate[c] = r / (std::sqrt(r * r + g.dz * g.dz) * g.dz);
         }
+        slope_lo.assign(std::size_t(g.j_max), std::numeric_limits<double>::infinity());
+        slope_hi.assign(std::size_t(g.j_max), 0.0);
+        for (std::size_t q = 0; q < g.cells(); ++q)
+          if (t.region[q] == region) {
+            const double r = fp.columnMetres(q) / fp.rowMetres(q), sl = r * r;
+            const std::size_t c = q % std::size_t(g.j_max);
+            slope_lo[c] = std::min(slope_lo[c], sl);
+            slope_hi[c] = std::max(slope_hi[c], sl);
+          }
       }
       const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
       const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
@@ -198,8 +210,38 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         const double u = di * rm, v = dj * cm;
         if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), dj, di, {ii, jj}});
       };
+      // The diagonal bands. A diagonal line (di, dj = +-1) from a robot cell
+      // f with metric (rm_f, cm_f) runs at rows / columns = (cm_f / rm_f)^2
+      // in the grid (SensorFootprint::line: the line is perpendicular to the
+      // travel in metres), each sample rounded to a cell. So a target dj
+      // columns from f lies within [(|dj| - 1/2) s_lo - 1/2, (|dj| + 1/2)
+      // s_hi + 1/2] rows of it, on either side, s over the region cells of
+      // the disc's columns (unwrapped: where that reaches beyond the disc's
+      // rows, all of them): every robot cell whose diagonal line can pass
+      // over the target is in the band, however the metric changes from
+      // cell to cell (BorderPass.ReachSearchMatchesTheDisc, rough seeds).
+      double s_lo = std::numeric_limits<double>::infinity(), s_hi = 0;
+      for (int dj = std::max(-cols, -j); dj <= std::min(cols, g.j_max - 1 - j); ++dj)
+        s_lo = std::min(s_lo, slope_lo[std::size_t(j + dj)]), s_hi = std::max(s_hi, slope_hi[std::size_t(j + dj)]);
+      const auto band = [&](int dj, int& lo, int& hi) {
+        const double a = std::abs(dj), top = std::ceil((a + 0.5) * s_hi + 0.5);
+        lo = std::max(0, int(std::floor((a - 0.5) * s_lo - 0.5)));
+        hi = rows;
+        // Beyond `rows` the line may wind round the ring (near a tip, where
+        // the ring is shorter than the line) and its rows wrap to any
+        // offset: then the whole column of the disc.
+        if (top > rows) lo = 0;
+        else hi = int(top);
+      };
+      double band_cells = 0;
+      if (s_hi > 0)
+        for (int dj = -cols; dj <= cols; ++dj) {
+          int lo, hi;
+          band(dj, lo, hi);
+          if (hi >= lo) band_cells += 2.0 * (hi - lo + 1);
+        }
       const double disc = double(2 * rows + 1) * double(2 * cols + 1);
-      const double lines = 2 * rows + 2 * cols + 2 * 5 * (2 * std::ceil(h / (0.5 * std::min(rm, cm))) + 1);
+      const double lines = 2 * rows + 2 * cols + band_cells;
       if (disc <= lines) {
         // A robot cell off the target's row passes its line over it only
         // across the axis or diagonally, and such a line's columns stay
@@ -223,14 +265,15 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       } else {
         for (int dj = -cols; dj <= cols; ++dj) consider(i, j + dj);
         for (int di = -rows; di <= rows; ++di) consider(g.wrapRow(i + di), j);
-        const auto diagonal = [&](std::size_t q) {
-          const CellIndex c = g.cell(q);
-          for (int a = -1; a <= 1; ++a) consider(g.wrapRow(c.i + a), c.j);
-          consider(c.i, c.j - 1);
-          consider(c.i, c.j + 1);
-        };
-        fp.line({i, j}, 1, 1, diagonal);
-        fp.line({i, j}, 1, -1, diagonal);
+        if (s_hi > 0)
+          for (int dj = -cols; dj <= cols; ++dj) {
+            int lo, hi;
+            band(dj, lo, hi);
+            for (int r = lo; r <= hi; ++r) {
+              consider(g.wrapRow(i + r), j + dj);
+              consider(g.wrapRow(i - r), j + dj);
+            }
+          }
       }
       std::sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
         return a.d != b.d ? a.d < b.d : a.dj != b.dj ? a.dj < b.dj : a.di < b.di;

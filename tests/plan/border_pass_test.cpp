@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -264,11 +265,11 @@ namespace {
 // round it), the radius jittered per cell when `noisy` (so that a robot
 // cell's metric differs from its target's), with random hatches and
 // windows.
-GridAssets taperedWithHatches(unsigned seed, bool noisy, double dz = 0.24) {
-  GridAssets a = randomAssets(seed, 48 + int(seed % 3) * 8, dz < 0.2 ? 140 : 70, 6);
+GridAssets taperedWithHatches(unsigned seed, bool noisy, double dz = 0.24, float spread = 0.1f, int rows = 0) {
+  GridAssets a = randomAssets(seed, rows ? rows : 48 + int(seed % 3) * 8, dz < 0.2 ? 140 : 70, 6);
   a.geometry.dz = dz;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> jitter(0.9f, 1.1f);
+  std::uniform_real_distribution<float> jitter(1 - spread, 1 + spread);
   const GridGeometry& g = a.geometry;
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j)
@@ -380,10 +381,17 @@ TEST(BorderPass, LineTestMatchesTheTracedLine) {
 // leaves many targets.
 TEST(BorderPass, ReachSearchMatchesTheDisc) {
   std::size_t placed = 0;
-  for (unsigned seed = 1; seed <= 8; ++seed) {
+  for (unsigned seed = 1; seed <= 11; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    // Fine columns (dz 0.06 m: a disc 15 columns wide) on two seeds.
-    const GridAssets a = taperedWithHatches(seed, seed % 2 == 0, seed <= 2 ? 0.06 : 0.24);
+    // Fine columns (dz 0.06 m: a disc 15 columns wide) on two seeds. Seeds
+    // 9 to 11: a grid fine both ways (160 rows, dz 0.03 m), where the disc
+    // is larger than the lines and the lines are searched, with R jittered
+    // by up to 60, 30 and 5 % from cell to cell: a diagonal line from a robot cell
+    // then runs at a slope of its own metric, not the target's, and near the
+    // tip it winds round the ring (the diagonal bands of addReachPasses).
+    const bool rough = seed > 8;
+    const GridAssets a = rough ? taperedWithHatches(seed, true, 0.03, std::array<float, 3>{0.6f, 0.3f, 0.05f}[seed - 9], 160)
+                               : taperedWithHatches(seed, seed % 2 == 0, seed <= 2 ? 0.06 : 0.24);
     const Plan p = plan(a, PlannerSettings{});
     const GridGeometry& g = a.geometry;
     SensorFootprint fp(a, p.sensor_width);
