@@ -453,11 +453,12 @@ if cli_rows:
                     for st in PLAN_STAGES + ["total"]}
     if any(fresh["new"].values()):
         P("`plan --timings` in a fresh process (10 runs, `timings_ms` of plan.json) against the warm benchmark "
-          "loop (`bench_plan`, x1, above): the first-call costs. Target: total ≤ 5 ms, each stage within 2× of warm.\n")
+          "loop (`bench_plan`, x1, `--order optimized`, the default): the first-call costs. Target: total ≤ 5 ms, each stage within 2× of warm.\n")
         P("| stage | previous, fresh | new, fresh | warm benchmark | new fresh / warm |")
         P("|---|---|---|---|---|")
         for st in PLAN_STAGES + ["total"]:
-            w = total("areas", "x1") if st == "total" else stage("areas", "x1", st)
+            # The default plan (`plan` with no --order: optimized since issue 14).
+            w = total("optimized", "x1") if st == "total" else stage("optimized", "x1", st)
             nf, pf = fresh["new"][st], fresh["prev"][st]
             ratio = f"{med(nf) / med(w):.1f}×" if nf and w else "–"
             P(f"| {st} | {fmt_ms(pf)} | {fmt_ms(nf)} | {fmt_ms(w)} | {ratio} |")
