@@ -6,6 +6,7 @@ target_link_libraries(climbcover_cli_io PUBLIC climbcover_io climbcover_segment 
 target_include_directories(climbcover_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(climbcover
   main.cpp
+  first_touch.cpp
   options.cpp
   inspect_cmd.cpp
   prepare_cmd.cpp

@@ -12,6 +12,7 @@
 #include "climbcover/core/error.hpp"
 #include "climbcover/io/plugin.hpp"
 #include "commands.hpp"
+#include "first_touch.hpp"
 
 namespace climbcover::cli {
 void Output::progress(const std::string& line) const {
@@ -43,6 +44,7 @@ struct MapsDump {
 
 int main(int argc, char** argv) {
   using namespace climbcover;
+  cli::preferLargePages();
   const MapsDump maps_dump;
   // OpenCV's own threads (TBB) start on the first parallel call, which cost
   // 4-50 ms in a fresh process against 0.3 ms for the work itself

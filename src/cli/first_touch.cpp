@@ -1,0 +1,43 @@
+#include "first_touch.hpp"
+
+#include <cstdint>
+#include <cstdlib>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace climbcover::cli {
+
+// Measured on the 2-core VM that CI and the team use (`perf stat -r 10
+// climbcover plan -q demo/assets -o P`, docs/performance.md, "Command
+// line"): 8 127 page faults and 240 ms of CPU with glibc's defaults, 1 092
+// and 136 ms with its heap grown 64 MB at a time and advised for
+// transparent huge pages. A fault costs the VM several microseconds, and a
+// short command touches each page of its buffers once: the faults were
+// most of its system time and the difference between a fresh process and
+// the warm benchmark loop. Where THP is off ("never"), madvise changes
+// nothing; the sanitizers bring their own allocator, so nothing is done
+// there.
+void preferLargePages() {
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+  constexpr std::size_t kHuge = std::size_t(2) << 20;  // x86-64's huge page
+  constexpr std::size_t kPad = std::size_t(64) << 20;
+  mallopt(M_ARENA_MAX, 1);                   // worker threads allocate from the same (advised) heap
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);       // buffers up to 32 MB come from the heap and are reused
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);      // freed memory stays for the next buffer
+  mallopt(M_TOP_PAD, int(kPad));             // the heap grows 64 MB at a time
+  // Grow the heap once now (a block larger than its free top), and advise
+  // the whole grown range.
+  void* probe = std::malloc(kPad / 4);
+  if (!probe) return;
+  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(probe) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
+  std::free(probe);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#endif
+}
+
+}  // namespace climbcover::cli
