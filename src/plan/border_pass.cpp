@@ -177,20 +177,17 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       // The robot cells whose line can pass over the target lie on the
       // lines through it, not anywhere in the disc of radius l_sensor / 2:
       // a line along the meridian stays in its row, a line across the axis
-      // in its column, and a diagonal line through f passes over k exactly
-      // when the diagonal line through k passes over f (the line is sampled
-      // symmetrically about its centre), where f's metric is k's; the cells
-      // beside the diagonal are taken too, for a metric that changes from
-      // cell to cell. So the candidates are the row and the column through k
-      // within the disc and the two diagonal bands through k, each tested
-      // exactly as before: O(l / delta) cells per target instead of the
-      // disc's O((l / delta)^2), the same passes on both aircraft at 1, 4
-      // and 16 times the cells (checked by comparing path.csv there;
-      // BorderPass.ReachSearchMatchesTheDisc holds the search to the disc
-      // on random grids, but those do not need the cells beside the
-      // diagonals: only the example at 4 and 16 times does). Where the disc is the smaller (near
-      // the nose and tail tips, where a row is a few millimetres and a line
-      // crosses the whole ring) the disc is searched.
+      // in its column, and a diagonal line runs at a slope set by the robot
+      // cell's own metric (the diagonal bands below). So the candidates are
+      // the row and the column through k within the disc and the two
+      // diagonal bands, each tested exactly as before: O(l / delta) cells
+      // per target on a smooth skin instead of the disc's O((l / delta)^2);
+      // the same passes as the disc (BorderPass.ReachSearchMatchesTheDisc,
+      // also on grids whose R is jittered from cell to cell; path.csv of the
+      // example at 1, 4 and 16 times the cells unchanged). Where the disc is
+      // the smaller (near the nose and tail tips, where a row is a few
+      // millimetres and a line crosses the whole ring, or where the metric
+      // jumps) the disc is searched.
       near.clear();
       full.resize(std::size_t(2 * cols + 1));
       ++generation;

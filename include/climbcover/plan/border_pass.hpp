@@ -64,8 +64,9 @@ std::vector<BorderPass> traceBorderPasses(const Traversability& grids, int regio
 // cell and an 8-neighbour, both free) puts the sensor line over it; the
 // pass is appended to `passes` and its scans to `scanned`. Cells no line
 // from the region reaches stay unscanned. The candidates are searched along
-// the row, the column and the diagonals through the target (a line passes
-// over the target only from there), not over the whole disc, and each
+// the row and the column through the target and in the bands that the
+// robot cells' diagonal lines can reach it from (a line passes over the
+// target only from there), not over the whole disc, and each
 // line is tested with SensorFootprint::covers: the choice of a search over
 // the disc (BorderPass.ReachSearchMatchesTheDisc), in O(l_sensor / delta)
 // per target rather than O((l_sensor / delta)^2).
