@@ -18,7 +18,9 @@ namespace climbcover::cli {
 // transparent huge pages. A fault costs the VM several microseconds, and a
 // short command touches each page of its buffers once: the faults were
 // most of its system time and the difference between a fresh process and
-// the warm benchmark loop. Where THP is off ("never"), madvise changes
+// the warm benchmark loop. The planner's per-cell arrays of large grids
+// are advised the same way where they are allocated (plan/large_buffer.hpp);
+// this covers everything else a command allocates. Where THP is off ("never"), madvise changes
 // nothing; the sanitizers bring their own allocator, so nothing is done
 // there.
 void preferLargePages() {
