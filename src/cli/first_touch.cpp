@@ -19,10 +19,10 @@ namespace climbcover::cli {
 // short command touches each page of its buffers once: the faults were
 // most of its system time and the difference between a fresh process and
 // the warm benchmark loop. The planner's per-cell arrays of large grids
-// are advised the same way where they are allocated (plan/large_buffer.hpp);
-// this covers everything else a command allocates. Where THP is off ("never"), madvise changes
-// nothing; the sanitizers bring their own allocator, so nothing is done
-// there.
+// are advised the same way where they are allocated
+// (plan/large_buffer.hpp); this covers everything else a command
+// allocates. Where THP is off ("never"), madvise changes nothing; the
+// sanitizers bring their own allocator, so nothing is done there.
 void preferLargePages() {
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
   constexpr std::size_t kHuge = std::size_t(2) << 20;  // x86-64's huge page
