@@ -13,9 +13,10 @@ namespace climbcover::cli {
 
 // Measured on the 2-core VM that CI and the team use (`perf stat -r 10
 // climbcover plan -q demo/assets -o P`, docs/performance.md, "Command
-// line"): 8 127 page faults and 240 ms of CPU with glibc's defaults, 1 092
-// and 136 ms with its heap grown 64 MB at a time and advised for
-// transparent huge pages. A fault costs the VM several microseconds, and a
+// line"): 8 120 page faults and 207 ms of CPU with glibc's defaults, 1 755
+// and 118 ms with this (glibc's own tunables hugetlb=1 and top_pad=64 MB,
+// which need an environment variable, gave 1 092 and 136 ms in another
+// minute). A fault costs the VM several microseconds, and a
 // short command touches each page of its buffers once: the faults were
 // most of its system time and the difference between a fresh process and
 // the warm benchmark loop. The planner's per-cell arrays of large grids
