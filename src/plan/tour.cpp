@@ -338,6 +338,82 @@ Tour solveTour(const TourProblem& p, const std::vector<int>& seed, const TourSet
   return out;
 }
 
+namespace {
+
+// Minimum-cost perfect assignment of rows to columns of the N x N matrix
+// `c` (row-major), by the Hungarian method with potentials (O(N^3)).
+double minAssignment(const std::vector<double>& c, std::size_t n) {
+  std::vector<double> u(n + 1, 0), v(n + 1, 0);
+  std::vector<std::size_t> row_of(n + 1, 0), way(n + 1, 0);  // column -> row (1-based, 0: none)
+  for (std::size_t i = 1; i <= n; ++i) {
+    row_of[0] = i;
+    std::size_t j0 = 0;
+    std::vector<double> minv(n + 1, kInf);
+    std::vector<char> used(n + 1, 0);
+    do {
+      used[j0] = 1;
+      const std::size_t i0 = row_of[j0];
+      double delta = kInf;
+      std::size_t j1 = 0;
+      for (std::size_t j = 1; j <= n; ++j) {
+        if (used[j]) continue;
+        const double cur = c[(i0 - 1) * n + (j - 1)] - u[i0] - v[j];
+        if (cur < minv[j]) minv[j] = cur, way[j] = j0;
+        if (minv[j] < delta) delta = minv[j], j1 = j;
+      }
+      for (std::size_t j = 0; j <= n; ++j)
+        if (used[j]) u[row_of[j]] += delta, v[j] -= delta;
+        else minv[j] -= delta;
+      j0 = j1;
+    } while (row_of[j0] != 0);
+    do {
+      const std::size_t j1 = way[j0];
+      row_of[j0] = row_of[j1];
+      j0 = j1;
+    } while (j0);
+  }
+  double total = 0;
+  for (std::size_t j = 1; j <= n; ++j) total += c[(row_of[j] - 1) * n + (j - 1)];
+  return total;
+}
+
+// The assignment relaxation: every cluster has exactly one successor and
+// one predecessor, another cluster or a dummy that stands for the start
+// (its edges into a cluster: the start edge, or nothing with a free start)
+// and for the end (every cluster may be last, at no cost). Edge i -> j
+// costs the cheapest exit of i to an entry of j plus the internal cost of
+// the option that entry starts, so each cluster's internal cost is counted
+// with its entry. A tour is one such assignment (a single cycle through
+// the dummy), so the optimum bounds every tour; unlike the per-cluster
+// minima below, two clusters cannot both count the same cheapest successor.
+double assignmentBound(const TourProblem& p) {
+  const std::size_t n = p.clusters.size(), N = n + 1;
+  constexpr double kBig = 1e15;  // no edge (an unreachable pair): never chosen while another exists
+  std::vector<double> c(N * N, kBig);
+  const auto into = [&](std::size_t j, auto&& edge) {  // min over j's options of edge(entry) + internal
+    double best = kInf;
+    for (const TourOption& o : p.clusters[j]) best = std::min(best, edge(o.entry) + o.internal);
+    return best;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      double best = kInf;
+      for (const TourOption& oi : p.clusters[i])
+        best = std::min(best, into(j, [&](int entry) { return p.edge(oi.exit, entry); }));
+      if (std::isfinite(best)) c[i * N + j] = best;
+    }
+  for (std::size_t j = 0; j < n; ++j) {
+    const double s = into(j, [&](int entry) { return p.startEdge(entry); });
+    if (std::isfinite(s)) c[n * N + j] = s;
+    c[j * N + n] = 0;  // any cluster may be the last
+  }
+  const double a = minAssignment(c, N);
+  return a < kBig / 2 ? a : 0;
+}
+
+}  // namespace
+
 double tourLowerBound(const TourProblem& p) {
   const std::size_t n = p.clusters.size(), m = p.portals;
   if (n == 0) return 0;
@@ -385,7 +461,7 @@ double tourLowerBound(const TourProblem& p) {
   // nowhere (the last), and a fixed start adds its own edge.
   const double lb_in = fixed ? sum_in : sum_in - spare_in;
   const double lb_out = sum_out - spare_out + (fixed ? min_start : 0.0);
-  return n == 1 ? lb_in : std::max(lb_in, lb_out);
+  return std::max(n == 1 ? lb_in : std::max(lb_in, lb_out), assignmentBound(p));
 }
 
 Tour exactTour(const TourProblem& p) {

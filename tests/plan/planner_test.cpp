@@ -82,7 +82,9 @@ void expectValidPlan(const GridAssets& a, const Plan& p) {
   }
   EXPECT_EQ(nb, border.size());
   EXPECT_EQ(p.stats.border_cells, border.size());
-  if (p.spacing == PlanSpacing::paper) EXPECT_TRUE(p.borders.empty());
+  if (p.spacing == PlanSpacing::paper) {
+    EXPECT_TRUE(p.borders.empty());
+  }
   // Coverage (the definition), by brute force: every free cell of
   // the start's region is covered.
   std::vector<std::uint8_t> inspected(g.cells(), 0);

@@ -77,6 +77,32 @@ TEST(Tour, RandomMatricesGiveValidToursAndBounds) {
   }
 }
 
+// The lower bound counts each cluster's successor and predecessor once (the
+// assignment relaxation): here clusters A and B both have their cheap edge
+// into C, and D its cheap edges into both A and B. Counting each
+// cluster's cheapest edge alone gives 3; any tour pays 100 once (102), and
+// the bound says so.
+TEST(Tour, LowerBoundCountsEachSuccessorOnce) {
+  enum { A, B, C, D };
+  TourProblem p;
+  p.portals = 16;
+  p.cost.assign(p.portals * p.portals, 100.0);
+  p.clusters.resize(4);
+  for (int c = 0; c < 4; ++c)
+    for (int o = 0; o < 4; ++o) p.clusters[std::size_t(c)][std::size_t(o)] = {4 * c + o, 4 * c + 3 - o, 0.0};
+  const auto cheap = [&](int from, int to) {
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) p.cost[std::size_t(4 * from + a) * p.portals + std::size_t(4 * to + b)] = 1.0;
+  };
+  cheap(A, C);
+  cheap(B, C);
+  cheap(D, A);
+  cheap(D, B);
+  const Tour exact = exactTour(p);
+  EXPECT_NEAR(exact.cost, 102.0, 1e-9);
+  EXPECT_NEAR(tourLowerBound(p), 102.0, 1e-9);
+}
+
 TEST(Tour, IterationBudgetIsCountedAndDeterministic) {
   std::mt19937 rng(3);
   const TourProblem p = randomProblem(rng, 12, false);

@@ -69,9 +69,11 @@ double tourCost(const TourProblem& p, const Tour& t);
 // `seed`: an order of all clusters (may be empty).
 Tour solveTour(const TourProblem& p, const std::vector<int>& seed, const TourSettings& settings,
                TourReport* report = nullptr);
-// A lower bound on any tour's cost: every cluster but the first is entered
-// from some exit (or the start) and every cluster but the last left to some
-// entry, at the cheapest such edge plus its cheapest internal cost.
+// A lower bound on any tour's cost: the larger of (a) every cluster but the
+// first entered from some exit (or the start) and every cluster but the
+// last left to some entry, at the cheapest such edge plus its cheapest
+// internal cost, and (b) the assignment relaxation, each cluster with
+// exactly one successor and one predecessor (docs/ordering.md).
 double tourLowerBound(const TourProblem& p);
 Tour exactTour(const TourProblem& p);
 
