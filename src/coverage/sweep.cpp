@@ -96,8 +96,12 @@ class Sweeper {
       ++sweep_;
       in_sweep_ = true;
     }
+    // Travel per step: centre distance plus the line ends' turning. One
+    // expression for both kinds of sweeper, so that a dry one sums the same
+    // doubles in the same order as the one it stands for.
+    const double step_travel = dist / steps + std::abs(phi) / steps * half_;
     if (dry_) {
-      for (int k = 1; k <= steps; ++k) travel_ += dist / steps + std::abs(phi) / steps * half_;
+      for (int k = 1; k <= steps; ++k) travel_ += step_travel;
       result_.scanning_travel_m += dist;
       return;
     }
@@ -110,7 +114,6 @@ class Sweeper {
       const Eigen::Vector3d t0 = Eigen::AngleAxisd(f * phi, na) * ta;
       const Eigen::Vector3d t = unitOr(t0 - t0.dot(n) * n, ta);
       footprint(p, n, t, theta_ref, next_);
-      const double step_travel = dist / steps + std::abs(phi) / steps * half_;
       sweepBetween(travel_, travel_ + step_travel);
       travel_ += step_travel;
       std::swap(prev_, next_);

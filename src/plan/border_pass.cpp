@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 #include "climbcover/plan/sensor_footprint.hpp"
@@ -144,6 +145,7 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
   // Per column, the least and most (cm / rm)^2 of its region cells: the rows
   // per column of a diagonal line from such a cell (see the band below).
   std::vector<double> slope_lo, slope_hi;
+  std::vector<std::pair<int, int>> bands;  // per column of the disc: the rows [lo, hi] of its diagonal band
   std::uint32_t generation = 0;
   for (int j = 0; j < g.j_max; ++j)
     for (int i = 0; i < g.i_max; ++i) {
@@ -220,21 +222,19 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       double s_lo = std::numeric_limits<double>::infinity(), s_hi = 0;
       for (int dj = std::max(-cols, -j); dj <= std::min(cols, g.j_max - 1 - j); ++dj)
         s_lo = std::min(s_lo, slope_lo[std::size_t(j + dj)]), s_hi = std::max(s_hi, slope_hi[std::size_t(j + dj)]);
-      const auto band = [&](int dj, int& lo, int& hi) {
+      const auto band = [&](int dj) -> std::pair<int, int> {
         const double a = std::abs(dj), top = std::ceil((a + 0.5) * s_hi + 0.5);
-        lo = std::max(0, int(std::floor((a - 0.5) * s_lo - 0.5)));
-        hi = rows;
         // Beyond `rows` the line may wind round the ring (near a tip, where
         // the ring is shorter than the line) and its rows wrap to any
         // offset: then the whole column of the disc.
-        if (top > rows) lo = 0;
-        else hi = int(top);
+        if (top > rows) return {0, rows};
+        return {std::max(0, int(std::floor((a - 0.5) * s_lo - 0.5))), int(top)};
       };
       double band_cells = 0;
+      bands.assign(std::size_t(2 * cols + 1), {0, -1});  // empty where no region cell is near
       if (s_hi > 0)
         for (int dj = -cols; dj <= cols; ++dj) {
-          int lo, hi;
-          band(dj, lo, hi);
+          const auto [lo, hi] = bands[std::size_t(dj + cols)] = band(dj);
           if (hi >= lo) band_cells += 2.0 * (hi - lo + 1);
         }
       const double disc = double(2 * rows + 1) * double(2 * cols + 1);
@@ -262,15 +262,13 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       } else {
         for (int dj = -cols; dj <= cols; ++dj) consider(i, j + dj);
         for (int di = -rows; di <= rows; ++di) consider(g.wrapRow(i + di), j);
-        if (s_hi > 0)
-          for (int dj = -cols; dj <= cols; ++dj) {
-            int lo, hi;
-            band(dj, lo, hi);
-            for (int r = lo; r <= hi; ++r) {
-              consider(g.wrapRow(i + r), j + dj);
-              consider(g.wrapRow(i - r), j + dj);
-            }
+        for (int dj = -cols; dj <= cols; ++dj) {
+          const auto [lo, hi] = bands[std::size_t(dj + cols)];
+          for (int r = lo; r <= hi; ++r) {
+            consider(g.wrapRow(i + r), j + dj);
+            consider(g.wrapRow(i - r), j + dj);
           }
+        }
       }
       std::sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
         return a.d != b.d ? a.d < b.d : a.dj != b.dj ? a.dj < b.dj : a.di < b.di;
