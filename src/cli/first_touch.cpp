@@ -1,13 +1,13 @@
 #include "first_touch.hpp"
 
-#include <cstdint>
 #include <cstdlib>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
+
+#include "climbcover/core/huge_pages.hpp"
 
 namespace climbcover::cli {
 
@@ -26,7 +26,6 @@ namespace climbcover::cli {
 // sanitizers bring their own allocator, so nothing is done there.
 void preferLargePages() {
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-  constexpr std::size_t kHuge = std::size_t(2) << 20;  // x86-64's huge page
   constexpr std::size_t kPad = std::size_t(64) << 20;
   mallopt(M_ARENA_MAX, 1);                   // worker threads allocate from the same (advised) heap
   mallopt(M_MMAP_THRESHOLD, 32 << 20);       // buffers up to 32 MB come from the heap and are reused
@@ -34,12 +33,11 @@ void preferLargePages() {
   mallopt(M_TOP_PAD, int(kPad));             // the heap grows 64 MB at a time
   // Grow the heap once now (a block larger than its free top), and advise
   // the whole grown range.
-  void* probe = std::malloc(kPad / 4);
+  char* probe = static_cast<char*>(std::malloc(kPad / 4));
   if (!probe) return;
-  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(probe) + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
+  char* top = static_cast<char*>(sbrk(0));
   std::free(probe);
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  if (top > probe) detail::adviseHugePages(probe, std::size_t(top - probe));
 #endif
 }
 

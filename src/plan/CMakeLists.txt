@@ -15,7 +15,6 @@ add_library(climbcover_plan STATIC
   exit_costs.cpp
   tour.cpp
   optimized_order.cpp
-  large_buffer.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan

@@ -16,10 +16,9 @@
 #include <new>
 #include <vector>
 
-namespace climbcover::detail {
+#include "climbcover/core/huge_pages.hpp"
 
-// Asks for huge pages on the whole 2 MiB-aligned pages inside [p, p + bytes).
-void adviseHugePages(void* p, std::size_t bytes);
+namespace climbcover::detail {
 
 // v = n copies of `value`, with the storage advised before it is filled.
 template <class T>

@@ -1,4 +1,4 @@
-#include "large_buffer.hpp"
+#include "climbcover/core/huge_pages.hpp"
 
 #include <cstdint>
 #if defined(__linux__)
