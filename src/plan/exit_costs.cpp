@@ -200,4 +200,37 @@ std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   return expanded;
 }
 
+std::size_t MultiTargetSearch::joinNeighbours(std::vector<Join>& joins) {
+  joins.clear();
+  std::vector<FloodCell> cells;
+  const std::size_t expanded = flood(cells);
+  // Per target, its joins so far: a target has a handful of neighbours, so
+  // a linear scan finds the pair (most steps repeat a pair just seen).
+  std::vector<std::vector<Join>> from(groups_.size());
+  const std::size_t height = state_.size() / width_;
+  for (std::size_t r = 1; r + 1 < height; ++r)
+    for (std::size_t col = 1; col + 1 < width_; ++col) {
+      const std::size_t y = r * width_ + col;
+      const std::int32_t b = cells[y].label;
+      if (b < 0) continue;
+      for (int k = 0; k < 8; ++k) {
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);
+        const std::int32_t a = cells[x].label;
+        if (a < 0 || a == b) continue;
+        const double c = cells[x].g + weight_[r] * kLen[k] + cells[y].back;
+        std::vector<Join>& list = from[std::size_t(a)];
+        auto it = std::find_if(list.begin(), list.end(), [b](const Join& j) { return j.to == b; });
+        if (it == list.end())
+          list.push_back({a, b, c});
+        else if (c < it->cost)
+          it->cost = c;
+      }
+    }
+  for (std::vector<Join>& list : from) {
+    std::sort(list.begin(), list.end(), [](const Join& u, const Join& v) { return u.to < v.to; });
+    joins.insert(joins.end(), list.begin(), list.end());
+  }
+  return expanded;
+}
+
 }  // namespace climbcover

@@ -62,6 +62,13 @@ class MultiTargetSearch {
   // never below the exact cost; the pairs so joined connect every target of
   // a region to every other. Returns the cells settled.
   std::size_t joinNeighbours(std::vector<double>& pairs);
+  // The same joins as a list, for many targets (the route polish): each
+  // joined pair once, at its cheapest, sorted by (from, to).
+  struct Join {
+    int from = 0, to = 0;
+    double cost = 0;
+  };
+  std::size_t joinNeighbours(std::vector<Join>& joins);
 
  private:
   struct Node {
