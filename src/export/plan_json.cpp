@@ -84,7 +84,7 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
     const PlanTimings& t = p.timings;
     j["timings_ms"] = {{"grids", t.grids},           {"sampling", t.sampling},     {"ordering", t.ordering},
                        {"connecting", t.connecting}, {"projection", t.projection}, {"borders", t.borders},
-                       {"total", t.total}};
+                       {"polish", t.polish},         {"total", t.total}};
   }
   return j;
 }

@@ -15,6 +15,7 @@ add_library(climbcover_plan STATIC
   exit_costs.cpp
   tour.cpp
   optimized_order.cpp
+  route_polish.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan

@@ -462,12 +462,6 @@ class Junctions {
 
 void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment>& segments,
                         const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
-  const auto first = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
-  };
-  const auto last = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
-  };
   std::size_t b0 = 0;
   if (route.empty() && !passes.empty()) route.push_back({true, int(b0++)});  // nothing to join: the first leads
   if (!route.empty()) {
@@ -475,6 +469,17 @@ void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment
     for (std::size_t b = b0; b < passes.size(); ++b) order.insert(int(b));
     route = order.route();
   }
+  settleBorderPasses(segments, area_of, passes, route);
+}
+
+void settleBorderPasses(const std::vector<InspectionSegment>& segments, const std::vector<int>& area_of,
+                        std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
+  const auto first = [&](const RunRef& r) {
+    return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
+  };
+  const auto last = [&](const RunRef& r) {
+    return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
+  };
   // Areas and junctions, in travel order. A pass trimmed to nothing here is
   // dropped below, so the cell before the next one is the end of the last
   // run that still has cells (never the back of an empty pass: ASan found

@@ -310,6 +310,19 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
     const auto tb = Clock::now();
     insertBorderPasses(assets, p.segments, p.areas.area_of, p.borders, p.route);
     p.timings.borders += msSince(tb);
+    if (p.order == PlanOrder::optimized) {
+      // The tour ordered the areas without the passes; the polish orders
+      // the runs with them (route_polish.hpp). Its connections are reused.
+      std::vector<ConnectingSegment> polished;
+      const auto tp = Clock::now();
+      p.polish = polishRoute(g, p.grids.free, p.start, p.segments, p.borders, p.route, polished, settings.polish);
+      settleBorderPasses(p.segments, p.areas.area_of, p.borders, p.route);
+      p.sequence.clear();
+      for (const RunRef& r : p.route)
+        if (!r.border) p.sequence.push_back(r.index);
+      p.timings.polish = msSince(tp);
+      known.insert(known.end(), std::make_move_iterator(polished.begin()), std::make_move_iterator(polished.end()));
+    }
   }
   for (std::size_t k = 0; k < p.segments.size(); ++k) {
     if (regionOf(int(k)) != p.start_region) {

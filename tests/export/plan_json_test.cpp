@@ -67,7 +67,7 @@ TEST(PlanJson, TimingsOnlyWhenAsked) {
   ASSERT_TRUE(j.contains("timings_ms"));
   std::vector<std::string> keys;
   for (auto it = j["timings_ms"].begin(); it != j["timings_ms"].end(); ++it) keys.push_back(it.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "borders",
+  EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "borders", "polish",
                                             "total"}));
   EXPECT_EQ(j["timings_ms"]["total"].get<double>(), p.timings.total);
   EXPECT_GE(p.timings.total, p.timings.connecting);

@@ -11,5 +11,6 @@ climbcover_test(test_plan
     border_pass_test.cpp
     exit_costs_test.cpp
     tour_test.cpp
+    route_polish_test.cpp
   LIBS climbcover_plan)
 target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -171,7 +171,7 @@ TEST(Planner, SensorSpacingGivesValidPlansOnRandomGrids) {
   int with_borders = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
     const GridAssets a = randomAssets(seed, 30 + int(seed * 7 % 50), 40 + int(seed * 17 % 80), 3 + int(seed % 9));
-    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none}) {
+    for (PlanOrder order : {PlanOrder::areas, PlanOrder::none, PlanOrder::optimized}) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::string(name(order)));
       PlannerSettings s;
       s.order = order;
@@ -185,7 +185,7 @@ TEST(Planner, SensorSpacingGivesValidPlansOnRandomGrids) {
       with_borders += !p.borders.empty();
     }
   }
-  EXPECT_GT(with_borders, 20);
+  EXPECT_GT(with_borders, 30);
 }
 
 TEST(PlanSpacing, NamesRoundTrip) {

@@ -64,6 +64,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order, PlanSpac
     sum.connecting += p.timings.connecting;
     sum.projection += p.timings.projection;
     sum.borders += p.timings.borders;
+    sum.polish += p.timings.polish;
     waypoints = p.waypoints.size();
     delta_j = p.delta_j;
   }
@@ -74,6 +75,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order, PlanSpac
   state.counters["connecting_ms"] = C(sum.connecting, C::kAvgIterations);
   state.counters["projection_ms"] = C(sum.projection, C::kAvgIterations);
   state.counters["borders_ms"] = C(sum.borders, C::kAvgIterations);
+  state.counters["polish_ms"] = C(sum.polish, C::kAvgIterations);
   state.counters["cells"] = double(c->assets->geometry.cells());
   state.counters["waypoints"] = double(waypoints);
   state.counters["delta_j"] = delta_j;

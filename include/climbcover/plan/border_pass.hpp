@@ -86,4 +86,12 @@ void addReachPasses(const Traversability& grids, int region, SensorFootprint& fo
 void insertBorderPasses(const GridAssets& assets, const std::vector<InspectionSegment>& segments,
                         const std::vector<int>& area_of, std::vector<BorderPass>& passes, std::vector<RunRef>& route);
 
+// What insertBorderPasses ends with, and what a change to the route (the
+// route polish) is followed by: each pass belongs to the area of the last
+// inspection segment before it; a pass's end cell equal to the run beside
+// it is dropped (a waypoint is never repeated); passes left empty are
+// dropped and the rest renumbered in travel order.
+void settleBorderPasses(const std::vector<InspectionSegment>& segments, const std::vector<int>& area_of,
+                        std::vector<BorderPass>& passes, std::vector<RunRef>& route);
+
 }  // namespace climbcover

@@ -27,6 +27,7 @@
 #include "climbcover/plan/inspection_segment.hpp"
 #include "climbcover/plan/spacing.hpp"
 #include "climbcover/plan/optimized_order.hpp"
+#include "climbcover/plan/route_polish.hpp"
 #include "climbcover/plan/traversability.hpp"
 #include "climbcover/plan/waypoint.hpp"
 
@@ -57,6 +58,7 @@ struct PlannerSettings {
   double clearance = 0.3;              // --clearance, metres on the skin from the robot's centre to obstacles
   PlanOrder order = PlanOrder::optimized;  // --order (the default since it plans within 10 ms, issue 14)
   OrderSettings optimizer;                 // for --order optimized
+  RoutePolishSettings polish;              // for --order optimized with border passes
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
   // Threads for the connections (independent A* searches, each thread with
@@ -100,6 +102,7 @@ struct PlanStatistics {
 struct PlanTimings {  // milliseconds, steady_clock
   double grids = 0, sampling = 0, ordering = 0, connecting = 0, projection = 0, total = 0;
   double borders = 0;  // tracing and inserting the border passes (part of sampling + ordering in total)
+  double polish = 0;   // the route polish (part of ordering)
 };
 
 struct Plan {
@@ -127,6 +130,7 @@ struct Plan {
   std::vector<Waypoint> waypoints;  // the path P, in travel order
   PlanStatistics stats;
   TourStatistics tour;  // --order optimized only: the tour's cost and its lower bound
+  RoutePolishReport polish;  // --order optimized with border passes: the route polish
   PlanTimings timings;
 };
 
