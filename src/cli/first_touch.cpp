@@ -36,8 +36,10 @@ void preferLargePages() {
   char* probe = static_cast<char*>(std::malloc(kPad / 4));
   if (!probe) return;
   char* top = static_cast<char*>(sbrk(0));
-  std::free(probe);
+  // Advised while the block is held (the range then stays the heap's:
+  // M_TRIM_THRESHOLD), then given back for the command's buffers.
   if (top > probe) detail::adviseHugePages(probe, std::size_t(top - probe));
+  std::free(probe);
 #endif
 }
 
