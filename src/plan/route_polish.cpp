@@ -202,8 +202,10 @@ class Polisher {
     }
     // prefix_[p] = sum over junctions q < p of (bwd - fwd): what reversing
     // the junctions between two positions changes.
+    // Junction lo - 1 changed too, so from prefix_[lo - 1] on.
     prefix_.resize(n + 1, 0.0);
-    for (std::size_t p = lo; p < n; ++p) prefix_[p + 1] = prefix_[p] + (p + 1 < n ? bwd_[p] - fwd_[p] : 0.0);
+    for (std::size_t p = lo == 0 ? 0 : lo - 1; p < n; ++p)
+      prefix_[p + 1] = prefix_[p] + (p + 1 < n ? bwd_[p] - fwd_[p] : 0.0);
     for (std::size_t p = lo; p < n; ++p) exit_at_[std::size_t(idOut(p))] = int(p);
   }
 

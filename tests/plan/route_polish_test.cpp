@@ -80,9 +80,11 @@ TEST(RoutePolish, ItsCostBoundsTheDrawnOneAndEveryRunStays) {
   // is a permutation of the runs, the cost it computed is that of real
   // paths (so at least what A* then draws), and never above the cost before.
   int improved = 0;
-  for (unsigned seed = 1; seed <= 12; ++seed) {
+  for (unsigned seed = 1; seed <= 24; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const GridAssets a = randomAssets(seed, 60, 90, 4 + int(seed % 5));
+    // Small grids and larger ones (more runs, longer stretches to reverse).
+    const GridAssets a = seed <= 12 ? randomAssets(seed, 60, 90, 4 + int(seed % 5))
+                                    : randomAssets(seed, 120, 200, 8 + int(seed % 9));
     PlannerSettings ps;
     ps.order = PlanOrder::optimized;
     ps.polish.max_rounds = 0;  // the route as the border passes left it
