@@ -174,29 +174,40 @@ std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
   return expanded;
 }
 
+namespace {
+
+// Every step x -> y between cells of two targets' trees closes a path
+// a -> x -> y -> b: f(a, b, cost) for each. Rows in order: the scan reads
+// rows r - 1..r + 1 only (the search itself jumps about the whole grid). A
+// cell is reached exactly when it has a label.
+template <class Cells, class F>
+void forEachJoin(const Cells& cells, std::size_t height, std::size_t width, const std::ptrdiff_t* offset,
+                 const std::vector<double>& weight, F&& f) {
+  for (std::size_t r = 1; r + 1 < height; ++r)
+    for (std::size_t col = 1; col + 1 < width; ++col) {
+      const std::size_t y = r * width + col;
+      const std::int32_t b = cells[y].label;
+      if (b < 0) continue;
+      for (int k = 0; k < 8; ++k) {
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset[k]);  // x + offset[k] == y
+        const std::int32_t a = cells[x].label;
+        if (a < 0 || a == b) continue;
+        f(a, b, cells[x].g + weight[r] * kLen[k] + cells[y].back);
+      }
+    }
+}
+
+}  // namespace
+
 std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   const std::size_t t = groups_.size();
   pairs.assign(t * t, std::numeric_limits<double>::infinity());
   std::vector<FloodCell> cells;
   const std::size_t expanded = flood(cells);
-  // Every step x -> y between cells of two targets' trees closes a path.
-  // Rows in order: the scan reads rows r - 1..r + 1 only (the search itself
-  // jumps about the whole grid). A cell is reached exactly when it has a label.
-  const std::size_t height = state_.size() / width_;
-  for (std::size_t r = 1; r + 1 < height; ++r)
-    for (std::size_t col = 1; col + 1 < width_; ++col) {
-      const std::size_t y = r * width_ + col;
-      const std::int32_t b = cells[y].label;
-      if (b < 0) continue;
-      for (int k = 0; k < 8; ++k) {
-        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);  // x + offset_[k] == y
-        const std::int32_t a = cells[x].label;
-        if (a < 0 || a == b) continue;
-        const double c = cells[x].g + weight_[r] * kLen[k] + cells[y].back;
-        double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
-        if (c < slot) slot = c;
-      }
-    }
+  forEachJoin(cells, state_.size() / width_, width_, offset_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+    double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
+    if (c < slot) slot = c;
+  });
   return expanded;
 }
 
@@ -205,27 +216,16 @@ std::size_t MultiTargetSearch::joinNeighbours(std::vector<Join>& joins) {
   std::vector<FloodCell> cells;
   const std::size_t expanded = flood(cells);
   // Per target, its joins so far: a target has a handful of neighbours, so
-  // a linear scan finds the pair (most steps repeat a pair just seen).
+  // a linear scan finds the pair.
   std::vector<std::vector<Join>> from(groups_.size());
-  const std::size_t height = state_.size() / width_;
-  for (std::size_t r = 1; r + 1 < height; ++r)
-    for (std::size_t col = 1; col + 1 < width_; ++col) {
-      const std::size_t y = r * width_ + col;
-      const std::int32_t b = cells[y].label;
-      if (b < 0) continue;
-      for (int k = 0; k < 8; ++k) {
-        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset_[k]);
-        const std::int32_t a = cells[x].label;
-        if (a < 0 || a == b) continue;
-        const double c = cells[x].g + weight_[r] * kLen[k] + cells[y].back;
-        std::vector<Join>& list = from[std::size_t(a)];
-        auto it = std::find_if(list.begin(), list.end(), [b](const Join& j) { return j.to == b; });
-        if (it == list.end())
-          list.push_back({a, b, c});
-        else if (c < it->cost)
-          it->cost = c;
-      }
-    }
+  forEachJoin(cells, state_.size() / width_, width_, offset_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+    std::vector<Join>& list = from[std::size_t(a)];
+    auto it = std::find_if(list.begin(), list.end(), [b](const Join& j) { return j.to == b; });
+    if (it == list.end())
+      list.push_back({a, b, c});
+    else if (c < it->cost)
+      it->cost = c;
+  });
   for (std::vector<Join>& list : from) {
     std::sort(list.begin(), list.end(), [](const Join& u, const Join& v) { return u.to < v.to; });
     joins.insert(joins.end(), list.begin(), list.end());

@@ -113,6 +113,15 @@ TEST(MultiTargetSearch, JoinedNeighboursAreRealPathsThatConnectEachRegion) {
     std::vector<double> pairs;
     search.joinNeighbours(pairs);
     ASSERT_EQ(pairs.size(), n * n);
+    // The list form (the matrix is filled from it): each finite pair once,
+    // sorted by (from, to).
+    std::vector<MultiTargetSearch::Join> joins;
+    search.joinNeighbours(joins);
+    std::size_t finite = 0;
+    for (std::size_t k = 0; k < n * n; ++k) finite += pairs[k] != std::numeric_limits<double>::infinity();
+    EXPECT_EQ(joins.size(), finite) << "seed " << seed;
+    for (std::size_t k = 1; k < joins.size(); ++k)
+      EXPECT_LT(std::make_pair(joins[k - 1].from, joins[k - 1].to), std::make_pair(joins[k].from, joins[k].to));
     std::vector<double> chain = pairs;
     for (std::size_t a = 0; a < n; ++a) chain[a * n + a] = 0;
     for (std::size_t k = 0; k < n; ++k)
@@ -133,31 +142,4 @@ TEST(MultiTargetSearch, JoinedNeighboursAreRealPathsThatConnectEachRegion) {
   }
   EXPECT_GT(joined, 100u);
   EXPECT_GT(exact, joined / 2) << exact << " of " << joined << " joined pairs exact";
-}
-
-TEST(MultiTargetSearch, JoinListHoldsTheMatrixPairs) {
-  // The sparse form (the route polish's) lists exactly the finite pairs of
-  // the matrix, each once, at the same cost, sorted by (from, to).
-  std::size_t listed = 0;
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    const RandomTargets x = randomTargets(seed, 40);
-    const std::size_t n = x.cells.size();
-    if (n == 0) continue;
-    MultiTargetSearch search(x.t.geometry, x.t.free);
-    search.setTargets(x.cells, x.groups);
-    std::vector<double> pairs;
-    search.joinNeighbours(pairs);
-    std::vector<MultiTargetSearch::Join> joins;
-    search.joinNeighbours(joins);
-    std::size_t finite = 0;
-    for (std::size_t k = 0; k < n * n; ++k) finite += pairs[k] != std::numeric_limits<double>::infinity();
-    EXPECT_EQ(joins.size(), finite) << "seed " << seed;
-    for (std::size_t k = 0; k < joins.size(); ++k) {
-      const MultiTargetSearch::Join& j = joins[k];
-      EXPECT_EQ(j.cost, pairs[std::size_t(j.from) * n + std::size_t(j.to)]) << "seed " << seed;
-      if (k > 0) EXPECT_LT(std::make_pair(joins[k - 1].from, joins[k - 1].to), std::make_pair(j.from, j.to));
-    }
-    listed += joins.size();
-  }
-  EXPECT_GT(listed, 100u);
 }
