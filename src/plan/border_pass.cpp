@@ -392,14 +392,8 @@ class Junctions {
     bool reverse = false;
   };
 
-  CellIndex first(int node) const {
-    const RunRef& r = runs_[std::size_t(node)];
-    return r.border ? passes_[std::size_t(r.index)].begin() : segments_[std::size_t(r.index)].begin();
-  }
-  CellIndex last(int node) const {
-    const RunRef& r = runs_[std::size_t(node)];
-    return r.border ? passes_[std::size_t(r.index)].end() : segments_[std::size_t(r.index)].end();
-  }
+  CellIndex first(int node) const { return runBegin(segments_, passes_, runs_[std::size_t(node)]); }
+  CellIndex last(int node) const { return runEnd(segments_, passes_, runs_[std::size_t(node)]); }
 
   void add(int from, int to) {
     Junction q;
@@ -474,12 +468,6 @@ void insertBorderPasses(const GridAssets& a, const std::vector<InspectionSegment
 
 void settleBorderPasses(const std::vector<InspectionSegment>& segments, const std::vector<int>& area_of,
                         std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
-  const auto first = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
-  };
-  const auto last = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
-  };
   // Areas and junctions, in travel order. A pass trimmed to nothing here is
   // dropped below, so the cell before the next one is the end of the last
   // run that still has cells (never the back of an empty pass: ASan found
@@ -489,13 +477,13 @@ void settleBorderPasses(const std::vector<InspectionSegment>& segments, const st
   for (std::size_t n = 0; n < route.size(); ++n) {
     if (!route[n].border) {
       area = area_of[std::size_t(route[n].index)];
-      previous_end = last(route[n]);
+      previous_end = runEnd(segments, passes, route[n]);
       continue;
     }
     BorderPass& p = passes[std::size_t(route[n].index)];
     p.area = area;
     if (previous_end && !p.cells.empty() && p.cells.front() == *previous_end) p.cells.erase(p.cells.begin());
-    if (n + 1 < route.size() && !p.cells.empty() && !route[n + 1].border && p.cells.back() == first(route[n + 1]))
+    if (n + 1 < route.size() && !p.cells.empty() && !route[n + 1].border && p.cells.back() == runBegin(segments, passes, route[n + 1]))
       p.cells.pop_back();
     if (p.cells.size() < 3) p.closed = false;
     if (!p.cells.empty()) previous_end = p.cells.back();
@@ -512,8 +500,7 @@ void settleBorderPasses(const std::vector<InspectionSegment>& segments, const st
     if (p.cells.empty()) continue;
     // An empty pass dropped may leave two equal cells side by side; a
     // pass that now begins where the run before it ends loses that cell.
-    if (!out.empty() && p.cells.front() == (out.back().border ? kept[std::size_t(out.back().index)].end()
-                                                               : segments[std::size_t(out.back().index)].end())) {
+    if (!out.empty() && p.cells.front() == runEnd(segments, kept, out.back())) {
       p.cells.erase(p.cells.begin());
       if (p.cells.empty()) continue;
     }

@@ -36,12 +36,8 @@ void checkGeometry(const GridGeometry& g) {
   if (!(g.dtheta > 0) || !std::isfinite(g.dtheta)) throw InputError("assets", "dtheta must be positive");
 }
 
-CellIndex runBegin(const Plan& p, RunRef r) {
-  return r.border ? p.borders[std::size_t(r.index)].begin() : p.segments[std::size_t(r.index)].begin();
-}
-CellIndex runEnd(const Plan& p, RunRef r) {
-  return r.border ? p.borders[std::size_t(r.index)].end() : p.segments[std::size_t(r.index)].end();
-}
+CellIndex runBegin(const Plan& p, RunRef r) { return climbcover::runBegin(p.segments, p.borders, r); }
+CellIndex runEnd(const Plan& p, RunRef r) { return climbcover::runEnd(p.segments, p.borders, r); }
 int runId(const Plan& p, RunRef r) { return r.border ? int(p.segments.size()) + r.index : r.index; }
 
 // The connecting segments d_{k1,k2} along p.route. Their ends are fixed

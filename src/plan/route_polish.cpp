@@ -65,12 +65,8 @@ class Polisher {
                settings_.max_moves_per_run * route_.size();
   }
 
-  CellIndex runBegin(const RunRef& r) const {
-    return r.border ? passes_[std::size_t(r.index)].begin() : segments_[std::size_t(r.index)].begin();
-  }
-  CellIndex runEnd(const RunRef& r) const {
-    return r.border ? passes_[std::size_t(r.index)].end() : segments_[std::size_t(r.index)].end();
-  }
+  CellIndex runBegin(RunRef r) const { return climbcover::runBegin(segments_, passes_, r); }
+  CellIndex runEnd(RunRef r) const { return climbcover::runEnd(segments_, passes_, r); }
   std::uint64_t key(CellIndex a, CellIndex b) const {
     return std::uint64_t(g_.index(a)) * std::uint64_t(g_.cells()) + std::uint64_t(g_.index(b));
   }

@@ -145,12 +145,8 @@ double ringless(const GridAssets& a, CellIndex p, CellIndex q) {  // the planner
 
 void bruteForceInsertion(const GridAssets& a, const std::vector<InspectionSegment>& segments,
                          std::vector<BorderPass>& passes, std::vector<RunRef>& route) {
-  const auto first = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
-  };
-  const auto last = [&](const RunRef& r) {
-    return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
-  };
+  const auto first = [&](const RunRef& r) { return runBegin(segments, passes, r); };
+  const auto last = [&](const RunRef& r) { return runEnd(segments, passes, r); };
   for (std::size_t b = 0; b < passes.size(); ++b) {
     BorderPass& p = passes[b];
     double best = std::numeric_limits<double>::infinity();

@@ -17,13 +17,6 @@ using namespace climbcover::testing;
 
 namespace {
 
-CellIndex runBegin(const std::vector<InspectionSegment>& s, const std::vector<BorderPass>& b, RunRef r) {
-  return r.border ? b[std::size_t(r.index)].begin() : s[std::size_t(r.index)].begin();
-}
-CellIndex runEnd(const std::vector<InspectionSegment>& s, const std::vector<BorderPass>& b, RunRef r) {
-  return r.border ? b[std::size_t(r.index)].end() : s[std::size_t(r.index)].end();
-}
-
 // The connecting cost the planner draws for a route: an A* per junction.
 double drawnCost(const GridGeometry& g, const std::vector<std::uint8_t>& free, CellIndex start,
                  const std::vector<InspectionSegment>& s, const std::vector<BorderPass>& b,

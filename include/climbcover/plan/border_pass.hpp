@@ -52,6 +52,16 @@ struct RunRef {
   bool operator==(const RunRef& o) const { return border == o.border && index == o.index; }
 };
 
+// The first and last cell of run r, in its travel order.
+inline CellIndex runBegin(const std::vector<InspectionSegment>& segments, const std::vector<BorderPass>& passes,
+                          RunRef r) {
+  return r.border ? passes[std::size_t(r.index)].begin() : segments[std::size_t(r.index)].begin();
+}
+inline CellIndex runEnd(const std::vector<InspectionSegment>& segments, const std::vector<BorderPass>& passes,
+                        RunRef r) {
+  return r.border ? passes[std::size_t(r.index)].end() : segments[std::size_t(r.index)].end();
+}
+
 // The border passes of free-space region `region`. `scanned` counts the scans
 // per cell so far (the sweep), and is updated with the passes' scans;
 // `target` marks the skin to scan (traversable cells).
