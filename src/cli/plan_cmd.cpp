@@ -83,6 +83,14 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
     std::fprintf(stderr, "tour: %zu areas, %zu searches settling %zu cells, %zu pairs by A*, %zu moves; connecting cost %.1f, lower bound %.1f (gap %.1f%%)\n", p.tour.clusters, p.tour.searches, p.tour.expanded, p.tour.exact_pairs, p.tour.iterations,
                  p.tour.cost, p.tour.lower_bound,
                  p.tour.lower_bound > 0 ? 100.0 * (p.tour.cost / p.tour.lower_bound - 1.0) : 0.0);
+  if (p.order == PlanOrder::optimized && !p.borders.empty()) {
+    const RoutePolishReport& r = p.polish;
+    std::fprintf(stderr,
+                 "route polish (with the border passes): connecting cost %.1f -> %.1f; %zu direction, %zu 2-opt and "
+                 "%zu Or-opt moves, %zu searches%s\n",
+                 r.cost_before, r.cost_after, r.orientation_moves, r.two_opt_moves, r.or_opt_moves, r.searches,
+                 r.converged ? "" : " (budget reached)");
+  }
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
   std::fprintf(stderr,
