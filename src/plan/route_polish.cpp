@@ -47,8 +47,8 @@ class Polisher {
   }
 
  private:
-  // A known way a -> b: the A* path (exact), or a real path that may cost a
-  // little more (an A* path walked backwards).
+  // A known way a -> b: the A* path (exact, with its cells), or the cost of
+  // a real path that may cost a little more (an A* path walked backwards).
   struct Path {
     double cost = kNoPath;
     bool exact = false;
@@ -164,20 +164,22 @@ class Polisher {
 
   // The junction b -> a as path a -> b walked backwards (a real path; the
   // A* one may be a little cheaper: a step costs the weight of the cell it
-  // enters), unless a path b -> a is known.
+  // enters), unless a path b -> a is known. Only its cost is kept: the
+  // planner is handed A* paths alone (apply), so a walked path's cells are
+  // never used.
   double backwards(CellIndex a, CellIndex b, const Path& forward) {
     if (a == b) return 0.0;
     const auto it = known_.find(key(b, a));
     if (it != known_.end()) return it->second.cost;
+    // A walked path came from a known path the other way, found above; only
+    // an A* path has cells to walk.
+    if (!forward.exact) return kNoPath;
     Path p;
-    p.cells.assign(forward.cells.rbegin(), forward.cells.rend());
-    CellIndex here = b;
     p.cost = 0;
-    for (const CellIndex& c : p.cells) p.cost += astar_.stepCost(here, c), here = c;
+    CellIndex here = b;
+    for (auto c = forward.cells.rbegin(); c != forward.cells.rend(); ++c) p.cost += astar_.stepCost(here, *c), here = *c;
     p.cost += astar_.stepCost(here, a);
-    const double c = p.cost;
-    known_.emplace(key(b, a), std::move(p));
-    return c;
+    return known_.emplace(key(b, a), std::move(p)).first->second.cost;
   }
 
   CellIndex cellIn(std::size_t p) const { return flip_[p] ? runEnd(route_[p]) : runBegin(route_[p]); }
