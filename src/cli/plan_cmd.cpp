@@ -91,6 +91,12 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
                  r.cost_before, r.cost_after, r.orientation_moves, r.two_opt_moves, r.or_opt_moves, r.searches,
                  r.converged ? "" : " (budget reached)");
   }
+  if (p.spacing == PlanSpacing::sensor) {
+    const SeamTurnReport& r = p.seam_turns;
+    std::fprintf(stderr, "seam: %zu stretches beside the seam no turn swept; %zu run ends turn about there (+%.1f cost)%s\n",
+                 r.gaps, r.turns, r.added_cost,
+                 r.left ? (", " + std::to_string(r.left) + " left").c_str() : "");
+  }
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
   std::fprintf(stderr,

@@ -16,6 +16,7 @@ add_library(climbcover_plan STATIC
   tour.cpp
   optimized_order.cpp
   route_polish.cpp
+  seam_turn.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan

@@ -339,6 +339,8 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
 
   t0 = Clock::now();
   connectAll(p, settings.threads, known);
+  if (footprint && settings.seam_turns)
+    p.seam_turns = addSeamTurns(p.grids, *footprint, p.segments, p.borders, p.route, p.connections);
   p.timings.connecting = msSince(t0);
 
   t0 = Clock::now();

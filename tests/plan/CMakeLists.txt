@@ -12,5 +12,6 @@ climbcover_test(test_plan
     exit_costs_test.cpp
     tour_test.cpp
     route_polish_test.cpp
-  LIBS climbcover_plan)
+    seam_turn_test.cpp
+  LIBS climbcover_plan climbcover_coverage)
 target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -54,6 +54,11 @@ struct ConnectingSegment {
   CellIndex from, to;            // q_e of p_k1 (or the start cell) and q_b of p_k2
   std::vector<CellIndex> cells;  // strictly between `from` and `to`, in travel order
   double cost = 0;               // eq. (4) summed from `from` to `to`
+  // addSeamTurns (seam_turn.hpp): the first step backs onto the run being
+  // left (`back_out`), or the last arrives from the run being entered
+  // (`back_in`), so the robot turns about on that run's end beside the seam.
+  // The rest of the path is A*'s.
+  bool back_out = false, back_in = false;
 };
 
 class ConnectionPlanner {

@@ -28,6 +28,7 @@
 #include "climbcover/plan/spacing.hpp"
 #include "climbcover/plan/optimized_order.hpp"
 #include "climbcover/plan/route_polish.hpp"
+#include "climbcover/plan/seam_turn.hpp"
 #include "climbcover/plan/traversability.hpp"
 #include "climbcover/plan/waypoint.hpp"
 
@@ -59,6 +60,9 @@ struct PlannerSettings {
   PlanOrder order = PlanOrder::optimized;  // --order (the default since it plans within 10 ms, issue 14)
   OrderSettings optimizer;                 // for --order optimized
   RoutePolishSettings polish;              // for --order optimized with border passes
+  // --spacing sensor: turn run ends about where no turn sweeps the strip
+  // beside the seam (seam_turn.hpp). Off only to measure what they add.
+  bool seam_turns = true;
   std::optional<CellIndex> start;      // --start i,j
   bool strict = false;                 // --strict: unreachable segments are an error
   // Threads for the connections (independent A* searches, each thread with
@@ -131,6 +135,7 @@ struct Plan {
   PlanStatistics stats;
   TourStatistics tour;  // --order optimized only: the tour's cost and its lower bound
   RoutePolishReport polish;  // --order optimized with border passes: the route polish
+  SeamTurnReport seam_turns;  // --spacing sensor: the half turns beside the seam
   PlanTimings timings;
 };
 

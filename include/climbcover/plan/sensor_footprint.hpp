@@ -36,6 +36,8 @@ class SensorFootprint {
   // Metres per row (across) and per column (along the meridian) at cell k.
   double rowMetres(std::size_t k) const { return row_m_[k]; }
   double columnMetres(std::size_t k) const { return col_m_[k]; }
+  // Skin distance along cell k's row (its meridian) from column 0 to k.
+  double meridian(std::size_t k) const { return arc_[k]; }
 
   // Calls visit(cell index) for each cell under the line at `at`, the robot
   // travelling towards `toward` (an 8-neighbour, or `at` itself for a run of
