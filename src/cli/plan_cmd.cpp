@@ -100,11 +100,13 @@ void printSummary(const GridGeometry& g, const Plan& p, const PlanOptions& o, do
   if (p.unreachable.empty()) std::fprintf(stderr, "unreachable: none\n");
   const PlanTimings& t = p.timings;
   std::fprintf(stderr,
-               "time: grids %s, sampling %s, ordering %s (border passes %s, polish %s), connecting %s, projection %s, total %s; "
+               "time: grids %s, sampling %s, ordering %s (border passes %s, polish %s), connecting %s (seam turns %s), "
+               "projection %s, total %s; "
                "write %s\n",
                formatMs(t.grids).c_str(), formatMs(t.sampling).c_str(), formatMs(t.ordering).c_str(),
                formatMs(t.borders).c_str(), formatMs(t.polish).c_str(),
-               formatMs(t.connecting).c_str(), formatMs(t.projection).c_str(), formatMs(t.total).c_str(),
+               formatMs(t.connecting).c_str(), formatMs(t.seam_turns).c_str(), formatMs(t.projection).c_str(),
+               formatMs(t.total).c_str(),
                formatMs(write_ms).c_str());
 }
 

@@ -53,6 +53,11 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
         {"traversable_cells", s.model_traversable_cells},
         {"scanned_cells", s.model_scanned_cells},
         {"mean_multiplicity", s.model_mean_multiplicity}};
+  if (p.spacing == PlanSpacing::sensor)
+    j["seam_turns"] = {{"unswept_stretches", p.seam_turns.gaps},
+                       {"turns", p.seam_turns.turns},
+                       {"left", p.seam_turns.left},
+                       {"added_cost", p.seam_turns.added_cost}};
   j["unreachable_cells"] = s.unreachable_cells;
   nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();
   for (int k : p.unreachable) {
@@ -84,7 +89,8 @@ nlohmann::ordered_json planJson(const GridGeometry& g, const Plan& p, const Plan
     const PlanTimings& t = p.timings;
     j["timings_ms"] = {{"grids", t.grids},           {"sampling", t.sampling},     {"ordering", t.ordering},
                        {"connecting", t.connecting}, {"projection", t.projection}, {"borders", t.borders},
-                       {"polish", t.polish},         {"total", t.total}};
+                       {"polish", t.polish},         {"seam_turns", t.seam_turns},
+                       {"total", t.total}};
   }
   return j;
 }

@@ -339,8 +339,11 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
 
   t0 = Clock::now();
   connectAll(p, settings.threads, known);
-  if (footprint && settings.seam_turns)
+  if (footprint && settings.seam_turns) {
+    const auto ts = Clock::now();
     p.seam_turns = addSeamTurns(p.grids, *footprint, p.segments, p.borders, p.route, p.connections);
+    p.timings.seam_turns = msSince(ts);
+  }
   p.timings.connecting = msSince(t0);
 
   t0 = Clock::now();

@@ -1,6 +1,7 @@
 #include "climbcover/plan/seam_turn.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -117,10 +118,18 @@ class SeamModel {
     const Move in_e = size >= 2 ? moveBetween(runs_.at(r, size - 2), e) : in_b;
     if (onSeam(b)) add({n, true, b, in_b, out_b});
     if (size >= 2 && onSeam(e)) add({n, false, e, in_e, out_e});
-    // A leg along a seam row sweeps the strip itself: the line is across it.
-    for (int m = 0; m + 1 < size; ++m) {
+    // A leg across the columns near the seam sweeps the strip itself where
+    // its line, across the heading, reaches past the strip's far edge. Only
+    // border passes have such legs (segments run along theta).
+    for (int m = 0; r.border && m + 1 < size; ++m) {
       const CellIndex c = runs_.at(r, m), d = runs_.at(r, m + 1);
-      if (onSeam(c) && c.i == d.i && c.j != d.j) swept_.push_back({along(std::min(c.j, d.j)), along(std::max(c.j, d.j))});
+      if (c.j == d.j) continue;
+      const std::size_t k = g_.index(c);
+      const double rm = f_.rowMetres(k), cm = f_.columnMetres(k);
+      const double across = f_.width() / 2 * cm / std::hypot(rm * (d.i - c.i), cm * (d.j - c.j));
+      const auto depth = [&](CellIndex x) { return (std::min(x.i, g_.i_max - 1 - x.i) + 1) * rm; };
+      if (std::max(depth(c), depth(d)) <= across + 1e-9)
+        swept_.push_back({along(std::min(c.j, d.j)), along(std::max(c.j, d.j))});
     }
   }
 
@@ -227,18 +236,30 @@ SeamTurnReport addSeamTurns(const Traversability& grids, const SensorFootprint& 
     c.cost = cost + middle;
     return true;
   };
+  // In rounds: a turn changes the moves at the two run ends its connection
+  // joins, so within a round each connection is rewritten once and the
+  // stretches beside those ends wait for the next round's model.
+  std::vector<std::uint8_t> touched(connections.size());
+  std::vector<int> dirty;  // columns whose sweeps a turn this round changed
   for (bool first_round = true;; first_round = false) {
     const SeamModel model(grids, footprint, runs, route, connections);
     if (first_round) report.gaps = model.found().size();
+    std::fill(touched.begin(), touched.end(), 0);
+    dirty.clear();
     std::size_t left = 0;
-    bool fixed = false;
+    bool changed = false, pending = false;
     for (const SeamGap& gap : model.found()) {
       if (hopeless.count({gap.column_low, gap.column_high})) {
         ++left;
         continue;
       }
-      // The cheapest end beside the gap that can turn about: its connection
-      // out (or in) is still A*'s whole, and the run has a second cell.
+      if (std::find_if(dirty.begin(), dirty.end(),
+                       [&](int j) { return j == gap.column_low || j == gap.column_high; }) != dirty.end()) {
+        pending = true;
+        continue;
+      }
+      // The cheapest end beside the gap that can turn about: the run has a
+      // second cell and its connection out (or in) does not turn there yet.
       double best = std::numeric_limits<double>::infinity();
       std::size_t best_n = 0;
       ConnectingSegment best_c;
@@ -248,7 +269,7 @@ SeamTurnReport addSeamTurns(const Traversability& grids, const SensorFootprint& 
         if (!helps || runs.size(route[e.n]) < 2 || !e.in.valid || !e.out.valid) continue;
         const std::size_t n = e.first ? e.n : e.n + 1;  // the connection to rewrite
         const ConnectingSegment& old = connections[n];
-        if (e.first ? old.back_in : old.back_out) continue;
+        if (touched[n] || (e.first ? old.back_in : old.back_out)) continue;
         if (!astar) astar.emplace(grids.geometry, grids.free);
         ConnectingSegment c = old;
         (e.first ? c.back_in : c.back_out) = true;
@@ -265,12 +286,14 @@ SeamTurnReport addSeamTurns(const Traversability& grids, const SensorFootprint& 
         continue;
       }
       connections[best_n] = std::move(best_c);
+      touched[best_n] = 1;
+      if (best_n > 0) dirty.push_back(runs.at(route[best_n - 1], runs.size(route[best_n - 1]) - 1).j);
+      dirty.push_back(runs.at(route[best_n], 0).j);
       report.added_cost += best;
       ++report.turns;
-      fixed = true;
-      break;  // the turn changed the sweeps beside it: look again
+      changed = true;
     }
-    if (!fixed) {
+    if (!changed && !pending) {
       report.left = left;
       return report;
     }

@@ -68,7 +68,7 @@ TEST(PlanJson, TimingsOnlyWhenAsked) {
   std::vector<std::string> keys;
   for (auto it = j["timings_ms"].begin(); it != j["timings_ms"].end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"grids", "sampling", "ordering", "connecting", "projection", "borders", "polish",
-                                            "total"}));
+                                            "seam_turns", "total"}));
   EXPECT_EQ(j["timings_ms"]["total"].get<double>(), p.timings.total);
   EXPECT_GE(p.timings.total, p.timings.connecting);
 }
@@ -84,6 +84,9 @@ TEST(PlanJson, SensorSpacingWritesItsSettingsPassesAndExpectedCoverage) {
   EXPECT_EQ(j["clearance"].get<double>(), 0.3);
   EXPECT_EQ(j["border_passes"], p.borders.size());
   EXPECT_EQ(j["border_length_m"].get<double>(), p.stats.border_length_m);
+  EXPECT_EQ(j["seam_turns"]["turns"], p.seam_turns.turns);
+  EXPECT_EQ(j["seam_turns"]["left"], p.seam_turns.left);
+  EXPECT_EQ(j["seam_turns"]["added_cost"].get<double>(), p.seam_turns.added_cost);
   const auto& e = j["expected_skin_coverage"];
   EXPECT_EQ(e["scanned_share"].get<double>(), o.expected->scanned_share);
   EXPECT_GT(e["scanned_share"].get<double>(), 0.8);  // the fixture holds an unreachable pocket

@@ -65,6 +65,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order, PlanSpac
     sum.projection += p.timings.projection;
     sum.borders += p.timings.borders;
     sum.polish += p.timings.polish;
+    sum.seam_turns += p.timings.seam_turns;
     waypoints = p.waypoints.size();
     delta_j = p.delta_j;
   }
@@ -76,6 +77,7 @@ void planBench(benchmark::State& state, const Case* c, PlanOrder order, PlanSpac
   state.counters["projection_ms"] = C(sum.projection, C::kAvgIterations);
   state.counters["borders_ms"] = C(sum.borders, C::kAvgIterations);
   state.counters["polish_ms"] = C(sum.polish, C::kAvgIterations);
+  state.counters["seam_ms"] = C(sum.seam_turns, C::kAvgIterations);
   state.counters["cells"] = double(c->assets->geometry.cells());
   state.counters["waypoints"] = double(waypoints);
   state.counters["delta_j"] = delta_j;

@@ -15,11 +15,13 @@
 //        "area_by_passes_m2"} (written by writePlan),
 //    "planner_scan_model": {"traversable_cells", "scanned_cells",
 //        "mean_multiplicity"} (spacing sensor: sensor_footprint.hpp),
+//    "seam_turns": {"unswept_stretches", "turns", "left", "added_cost"}
+//        (spacing sensor: seam_turn.hpp),
 //    "unreachable_cells",
 //    "unreachable_segments": [{"segment", "j", "i_first", "i_last", "cells",
 //                              "axial_m", "theta_first_rad", "theta_last_rad"}...],
 //    "timings_ms": {"grids", "sampling", "ordering", "connecting",
-//                   "projection", "total"}}
+//                   "projection", "borders", "polish", "seam_turns", "total"}}
 //
 // Determinism: the same inputs must give byte-identical files, and the
 // timings are the only value that changes from run to run. So "timings_ms"

@@ -107,6 +107,7 @@ struct PlanTimings {  // milliseconds, steady_clock
   double grids = 0, sampling = 0, ordering = 0, connecting = 0, projection = 0, total = 0;
   double borders = 0;  // tracing and inserting the border passes (part of sampling + ordering in total)
   double polish = 0;   // the route polish (part of ordering)
+  double seam_turns = 0;  // the half turns beside the seam (part of connecting)
 };
 
 struct Plan {
