@@ -11,6 +11,7 @@ add_library(climbcover_plan STATIC
   spacing.cpp
   sensor_footprint.cpp
   border_pass.cpp
+  reach_pass.cpp
   sensor_stages.cpp
   exit_costs.cpp
   tour.cpp
