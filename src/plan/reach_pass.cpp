@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,148 @@
 #include "climbcover/plan/traversability.hpp"
 
 namespace climbcover {
+namespace {
+
+// Whether a robot cell kc, di rows and dj columns (both non-zero) from a
+// target, might put its line over the target: a necessary condition of
+// the candidate test in addReachPasses, cheap enough to ask of every cell
+// of the disc. Off its row and its column only a diagonal line can (a line
+// along the meridian covers its own row, one across the axis its own
+// column), so a neighbour of the region must lie diagonally; and where the
+// ring is not short the test skips a diagonal whose travel direction puts
+// the target more than limit = slack |step| from the line: |x +- y| >
+// limit for all four, x = off_i rm^2 and y = dj cm^2 (rm, cm the robot
+// cell's metric, |off_i| = |di| as |di| <= i_max / 2), that is
+// ||x| - |y|| > limit. Bounded here with |step| <= rm + cm, without the
+// square root, and widened by 1e-9 against rounding.
+bool mayReachDiagonally(const Traversability& t, int region, const SensorFootprint& fp, std::size_t kc, int di, int dj) {
+  const GridGeometry& g = t.geometry;
+  const double frm = fp.rowMetres(kc), fcm = fp.columnMetres(kc);
+  if (!(g.i_max * frm <= fp.width() + 2 * frm)) {  // the ring is not short
+    const double s = frm + fcm, limit = (0.5 * s + 1e-9) * s;
+    const double x = std::abs(di) * frm * frm, y = std::abs(dj) * fcm * fcm;
+    if (y > (x + limit) * (1 + 1e-9) || x > (y + limit) * (1 + 1e-9)) return false;
+  }
+  const CellIndex c = g.cell(kc);
+  for (int si : {-1, 1})
+    for (int sj : {-1, 1})
+      if (g.inside(c.i + si, c.j + sj) && t.region[g.index(c.i + si, c.j + sj)] == region) return true;
+  return false;
+}
+
+// Per column, what the reach search needs of the region's cells, built
+// when a target's disc first reaches the column. Near the nose and tail
+// tips the disc of a target is its whole ring, hundreds of rows of which
+// some are the region's, and most of those cannot put a line over a target
+// in another column: the search visits the region rows of a column only,
+// and off the target's column only those whose reach allows it.
+class ReachColumns {
+ public:
+  struct Column {
+    bool built = false, reach_built = false;
+    std::vector<int> rows;  // the region's rows, ascending
+    // The most columns per metre a line from the column's region cells
+    // crosses (from their largest row width), and the least and most
+    // (cm / rm)^2 of them: the rows per column of a diagonal line.
+    double rate = 0, slope_lo = std::numeric_limits<double>::infinity(), slope_hi = 0;
+    // For a disc that is the whole ring: the region rows of reach >= 1
+    // with their reach, and those of reach 0 (see reachOf).
+    std::vector<std::pair<int, int>> far;
+    std::vector<int> own;
+  };
+
+  ReachColumns(const Traversability& t, int region, const SensorFootprint& fp)
+      : t_(t), fp_(fp), region_(region), columns_(std::size_t(t.geometry.j_max)) {}
+
+  const Column& at(int j) {
+    Column& c = columns_[std::size_t(j)];
+    if (!c.built) build(j, c);
+    return c;
+  }
+  const Column& withReach(int j) {
+    Column& c = columns_[std::size_t(j)];
+    if (!c.built) build(j, c);
+    if (!c.reach_built) buildReach(j, c);
+    return c;
+  }
+
+  // Calls visit(i) for the region rows of column j in [lo, hi], which may
+  // run past either end of the ring by less than one ring (it wraps).
+  template <class Visit>
+  void forRows(int j, int lo, int hi, Visit&& visit) {
+    const std::vector<int>& rows = at(j).rows;
+    const int i_max = t_.geometry.i_max;
+    const auto piece = [&](int a, int b) {
+      for (auto r = std::lower_bound(rows.begin(), rows.end(), a); r != rows.end() && *r <= b; ++r) visit(*r);
+    };
+    if (hi - lo + 1 >= i_max) {
+      piece(0, i_max - 1);
+    } else if (lo < 0) {
+      piece(0, hi);
+      piece(lo + i_max, i_max - 1);
+    } else if (hi >= i_max) {
+      piece(0, hi - i_max);
+      piece(lo, i_max - 1);
+    } else {
+      piece(lo, hi);
+    }
+  }
+
+ private:
+  void build(int j, Column& c) {
+    const GridGeometry& g = t_.geometry;
+    c.built = true;
+    double max_rm = 0;
+    for (int i = 0; i < g.i_max; ++i) {
+      const std::size_t q = g.index(i, j);
+      if (t_.region[q] != region_) continue;
+      c.rows.push_back(i);
+      max_rm = std::max(max_rm, fp_.rowMetres(q));
+      const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
+      c.slope_lo = std::min(c.slope_lo, sl);
+      c.slope_hi = std::max(c.slope_hi, sl);
+    }
+    c.rate = max_rm / (std::sqrt(max_rm * max_rm + g.dz * g.dz) * g.dz);
+  }
+
+  // The farthest column offset from which the line of region cell (i, j)
+  // may pass over a target off its row, whatever the row offset (at most
+  // i_max / 2): -1 where it may not at all (no neighbour of the region
+  // across the axis or diagonally), 0 where only in its own column (no
+  // diagonal neighbour), else the bound of mayReachDiagonally.
+  void buildReach(int j, Column& c) {
+    const GridGeometry& g = t_.geometry;
+    c.reach_built = true;
+    const int half_ring = g.i_max / 2 + 1;
+    for (int i : c.rows) {
+      const std::size_t q = g.index(i, j);
+      const auto in = [&](int si, int sj) { return g.inside(i + si, j + sj) && t_.region[g.index(i + si, j + sj)] == region_; };
+      const bool diagonal = in(-1, -1) || in(-1, 1) || in(1, -1) || in(1, 1);
+      if (!diagonal) {
+        if (in(0, -1) || in(0, 1)) c.own.push_back(i);
+        continue;
+      }
+      int reach = std::numeric_limits<int>::max();
+      const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
+      if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
+        const double s = frm + fcm;
+        const double r = (half_ring * frm * frm + (0.5 * s + 1e-9) * s) / (fcm * fcm) * (1 + 1e-9);
+        reach = int(std::min(std::floor(r), 1e9));
+      }
+      if (reach >= 1)
+        c.far.push_back({i, reach});
+      else
+        c.own.push_back(i);
+    }
+  }
+
+  const Traversability& t_;
+  const SensorFootprint& fp_;
+  int region_;
+  std::vector<Column> columns_;
+};
+
+}  // namespace
 
 void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, std::vector<std::uint16_t>& scanned,
                     const std::vector<std::uint8_t>& target, std::vector<BorderPass>& passes) {
@@ -26,39 +169,16 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
   };
   std::vector<Candidate> near;
   std::vector<std::uint32_t> seen;  // per cell, the last target it was a candidate of
-  std::vector<double> column_rate;  // per column, the most columns per metre a line from its region cells crosses
-  std::vector<std::uint8_t> full;   // per column of the disc: may a cell off the target's row hit it?
-  // Per column, the least and most (cm / rm)^2 of its region cells: the rows
-  // per column of a diagonal line from such a cell (see the band below).
-  std::vector<double> slope_lo, slope_hi;
+  std::optional<ReachColumns> columns;
   std::vector<std::pair<int, int>> bands;  // per column of the disc: the rows [lo, hi] of its diagonal band
   std::uint32_t generation = 0;
   for (int j = 0; j < g.j_max; ++j)
     for (int i = 0; i < g.i_max; ++i) {
       const std::size_t k = g.index(i, j);
       if (!target[k] || scanned[k] || t.free[k]) continue;
-      if (seen.empty()) {
+      if (!columns) {
         seen.assign(g.cells(), 0);
-        column_rate.assign(std::size_t(g.j_max), 0.0);
-        std::vector<double> max_rm(std::size_t(g.j_max), 0.0);
-        for (std::size_t q = 0; q < g.cells(); ++q)
-          if (t.region[q] == region) {
-            double& m = max_rm[q % std::size_t(g.j_max)];
-            m = std::max(m, fp.rowMetres(q));
-          }
-        for (std::size_t c = 0; c < max_rm.size(); ++c) {
-          const double r = max_rm[c];
-          column_rate[c] = r / (std::sqrt(r * r + g.dz * g.dz) * g.dz);
-        }
-        slope_lo.assign(std::size_t(g.j_max), std::numeric_limits<double>::infinity());
-        slope_hi.assign(std::size_t(g.j_max), 0.0);
-        for (std::size_t q = 0; q < g.cells(); ++q)
-          if (t.region[q] == region) {
-            const double r = fp.columnMetres(q) / fp.rowMetres(q), sl = r * r;
-            const std::size_t c = q % std::size_t(g.j_max);
-            slope_lo[c] = std::min(slope_lo[c], sl);
-            slope_hi[c] = std::max(slope_hi[c], sl);
-          }
+        columns.emplace(t, region, fp);
       }
       const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
       const int rows = std::min(g.i_max / 2, int(std::ceil(h / rm))), cols = int(std::ceil(h / cm));
@@ -77,7 +197,6 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       // millimetres and a line crosses the whole ring, or where the metric
       // jumps) the disc is searched.
       near.clear();
-      full.resize(std::size_t(2 * cols + 1));
       ++generation;
       const auto consider = [&](int ii, int jj) {
         const int dj = jj - j;
@@ -93,7 +212,9 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         if (di < -rows) di = d0 + g.i_max;
         if (di < -rows || di > rows) return;
         const double u = di * rm, v = dj * cm;
-        if (u * u + v * v <= h * h) near.push_back({std::sqrt(u * u + v * v), dj, di, {ii, jj}});
+        if (u * u + v * v > h * h) return;
+        if (di != 0 && dj != 0 && !mayReachDiagonally(t, region, fp, kc, di, dj)) return;
+        near.push_back({std::sqrt(u * u + v * v), dj, di, {ii, jj}});
       };
       // The diagonal bands. A diagonal line (di, dj = +-1) from a robot cell
       // f with metric (rm_f, cm_f) runs at rows / columns = (cm_f / rm_f)^2
@@ -107,7 +228,7 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       // cell to cell (BorderPass.ReachSearchMatchesTheDisc, rough seeds).
       double s_lo = std::numeric_limits<double>::infinity(), s_hi = 0;
       for (int dj = std::max(-cols, -j); dj <= std::min(cols, g.j_max - 1 - j); ++dj)
-        s_lo = std::min(s_lo, slope_lo[std::size_t(j + dj)]), s_hi = std::max(s_hi, slope_hi[std::size_t(j + dj)]);
+        s_lo = std::min(s_lo, columns->at(j + dj).slope_lo), s_hi = std::max(s_hi, columns->at(j + dj).slope_hi);
       const auto band = [&](int dj) -> std::pair<int, int> {
         const double a = std::abs(dj), top = std::ceil((a + 0.5) * s_hi + 0.5);
         // Beyond `rows` the line may wind round the ring (near a tip, where
@@ -130,20 +251,28 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         // across the axis or diagonally, and such a line's columns stay
         // within half |b| + 1 of the robot's, b = rm / (|t| cm) columns per
         // metre of line (SensorFootprint::covers): at most
-        // max_rm / (sqrt(max_rm^2 + dz^2) dz) in the column. Near a tip,
-        // where the disc is the whole ring, that leaves the row and a few
-        // columns. Row by row, so that each row is read in one stretch (the
-        // order of the candidates is set by the sort below).
-        for (int dj = -cols; dj <= cols; ++dj) {
-          const int jj = j + dj;
-          full[std::size_t(dj + cols)] = jj >= 0 && jj < g.j_max && std::abs(dj) <= h * column_rate[std::size_t(jj)] + 1;
-        }
+        // max_rm / (sqrt(max_rm^2 + dz^2) dz) in the column. Where the disc
+        // is the whole ring (near a tip) the cells that may reach another
+        // column are few (ReachColumns::Column::far): the search visits
+        // those, the row, and the target's column (the order of the
+        // candidates is set by the sort below).
         const int dj0 = std::max(-cols, -j), dj1 = std::min(cols, g.j_max - 1 - j);
-        for (int di = -rows; di <= rows; ++di) {
-          const int ii = g.wrapRow(i + di);
-          const std::int32_t* in_row = &t.region[g.index(ii, j)];  // most cells near a tip are not free
-          for (int dj = dj0; dj <= dj1; ++dj)
-            if (in_row[dj] == region && (di == 0 || full[std::size_t(dj + cols)])) consider(ii, j + dj);
+        const bool whole = 2 * rows + 1 >= g.i_max;
+        for (int dj = dj0; dj <= dj1; ++dj) {
+          const int jj = j + dj, a = std::abs(dj);
+          if (a > h * columns->at(jj).rate + 1) {
+            if (t.region[g.index(i, jj)] == region) consider(i, jj);
+          } else if (!whole) {
+            columns->forRows(jj, i - rows, i + rows, [&](int ii) { consider(ii, jj); });
+          } else {
+            const ReachColumns::Column& col = columns->withReach(jj);
+            for (const auto& [ii, reach] : col.far)
+              if (reach >= a) consider(ii, jj);
+            if (dj == 0)
+              for (int ii : col.own) consider(ii, jj);
+            else if (t.region[g.index(i, jj)] == region)
+              consider(i, jj);  // the cell in the target's row, whatever its reach
+          }
         }
       } else {
         for (int dj = -cols; dj <= cols; ++dj) consider(i, j + dj);
