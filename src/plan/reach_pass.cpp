@@ -29,19 +29,42 @@ namespace {
 // cell's metric, |off_i| = |di| as |di| <= i_max / 2), that is
 // ||x| - |y|| > limit. Bounded here with |step| <= rm + cm, without the
 // square root, and widened by 1e-9 against rounding.
-bool mayReachDiagonally(const Traversability& t, int region, const SensorFootprint& fp, std::size_t kc, int di, int dj) {
+bool mayReachDiagonally(const Traversability& t, int region, const SensorFootprint& fp, CellIndex c, int di, int dj) {
   const GridGeometry& g = t.geometry;
+  const std::size_t kc = g.index(c);
   const double frm = fp.rowMetres(kc), fcm = fp.columnMetres(kc);
   if (!(g.i_max * frm <= fp.width() + 2 * frm)) {  // the ring is not short
     const double s = frm + fcm, limit = (0.5 * s + 1e-9) * s;
     const double x = std::abs(di) * frm * frm, y = std::abs(dj) * fcm * fcm;
     if (y > (x + limit) * (1 + 1e-9) || x > (y + limit) * (1 + 1e-9)) return false;
   }
-  const CellIndex c = g.cell(kc);
   for (int si : {-1, 1})
     for (int sj : {-1, 1})
       if (g.inside(c.i + si, c.j + sj) && t.region[g.index(c.i + si, c.j + sj)] == region) return true;
   return false;
+}
+
+// The same for a robot cell c in the target's column, di != 0 rows from
+// it: a line along the meridian covers c's row only; across the axis (a
+// neighbour of the region beside c in its row) the line is the band of m
+// = floor(h / rm + 1e-9) rows each side, the whole column where 2 m + 1 >=
+// i_max (SensorFootprint::covers, as it computes it; the target is |di|
+// rows round the ring); a diagonal line passes the skip by the travel
+// direction only where |di| rm^2 <= limit, bounded as above. Near a tip,
+// where the ring is a few millimetres round, most cells of the target's
+// column have no neighbour across the axis and fail here.
+bool mayReachInColumn(const Traversability& t, int region, const SensorFootprint& fp, CellIndex c, int di) {
+  const GridGeometry& g = t.geometry;
+  const auto in = [&](int si, int sj) { return g.inside(c.i + si, c.j + sj) && t.region[g.index(c.i + si, c.j + sj)] == region; };
+  const double frm = fp.rowMetres(g.index(c));
+  if (in(0, -1) || in(0, 1)) {
+    const int m = int(std::floor(fp.width() / 2 / frm + 1e-9));
+    if (2 * std::int64_t(m) + 1 >= g.i_max || std::abs(di) <= m) return true;
+  }
+  if (!(in(-1, -1) || in(-1, 1) || in(1, -1) || in(1, 1))) return false;
+  if (g.i_max * frm <= fp.width() + 2 * frm) return true;  // the ring is short: no skip
+  const double fcm = fp.columnMetres(g.index(c)), s = frm + fcm, limit = (0.5 * s + 1e-9) * s;
+  return std::abs(di) * frm * frm <= limit * (1 + 1e-9);
 }
 
 // Per column, what the reach search needs of the region's cells, built
@@ -213,7 +236,8 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         if (di < -rows || di > rows) return;
         const double u = di * rm, v = dj * cm;
         if (u * u + v * v > h * h) return;
-        if (di != 0 && dj != 0 && !mayReachDiagonally(t, region, fp, kc, di, dj)) return;
+        if (di != 0 && dj != 0 && !mayReachDiagonally(t, region, fp, {ii, jj}, di, dj)) return;
+        if (di != 0 && dj == 0 && !mayReachInColumn(t, region, fp, {ii, jj}, di)) return;
         near.push_back({std::sqrt(u * u + v * v), dj, di, {ii, jj}});
       };
       // The diagonal bands. A diagonal line (di, dj = +-1) from a robot cell
