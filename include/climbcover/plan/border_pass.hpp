@@ -79,7 +79,10 @@ std::vector<BorderPass> traceBorderPasses(const Traversability& grids, int regio
 // target only from there), not over the whole disc, and each
 // line is tested with SensorFootprint::covers: the choice of a search over
 // the disc (BorderPass.ReachSearchMatchesTheDisc), in O(l_sensor / delta)
-// per target rather than O((l_sensor / delta)^2).
+// per target rather than O((l_sensor / delta)^2). Where the disc is
+// searched (near the tips) it visits the region's rows of each column from
+// a sorted list, and candidates that no direction of the test could accept
+// are dropped before the sort (src/plan/reach_pass.cpp).
 void addReachPasses(const Traversability& grids, int region, SensorFootprint& footprint,
                     std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target,
                     std::vector<BorderPass>& passes);
