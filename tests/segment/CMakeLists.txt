@@ -1,6 +1,6 @@
 climbcover_test(test_segment
   SOURCES skin_model_test.cpp segment_mesh_test.cpp radius_guard_test.cpp real_models_segment_test.cpp
-          segment_cloud_test.cpp footprint_iou.cpp ../prepare/test_meshes.cpp
+          segment_cloud_test.cpp footprint_iou.cpp footprint_diff.cpp ../prepare/test_meshes.cpp
   LIBS climbcover_prepare climbcover_segment)
 
 # The guard and --segment through the binary, as a user meets them.

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "climbcover/prepare/prepare.hpp"
+#include "footprint_diff.hpp"
 #include "footprint_iou.hpp"
 
 #include "../support/sanitized.hpp"
@@ -56,6 +57,19 @@ void namedPartsCase(const Named& n, double min_iou) {
   const double iou = test::attachedIoU(rules.assets.grid, geo.assets.grid);
   EXPECT_GE(iou, min_iou);
   std::printf("%s: attached-obstacle IoU geometry vs rules %.3f\n", n.mesh.filename().c_str(), iou);
+  // CLIMBCOVER_SEGMENT_DIFF=1: where the two disagree, cell by cell and
+  // sample by sample (footprint_diff.hpp), and the pieces found.
+  if (std::getenv("CLIMBCOVER_SEGMENT_DIFF")) {
+    test::printAttachedDiff(rules.assets.grid, geo.assets.grid);
+    std::printf("rules' footprint samples where geometry has no attached footprint:\n");
+    test::printLostSamples(rules.assets.grid, rules.cloud, geo.assets.grid, geo.cloud, rules.report.attach_tol);
+    std::printf("geometry's footprint samples where the rules have no attached footprint:\n");
+    test::printLostSamples(geo.assets.grid, geo.cloud, rules.assets.grid, rules.cloud, geo.report.attach_tol);
+    for (const auto& p : geo.segmentation.pieces)
+      std::printf("piece %s from %s: %zu seed triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f\n",
+                  geo.assets.grid.labels.name(p.label).c_str(), p.part.c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
+                  p.azimuth_deg, p.reach, p.flatness);
+  }
 }
 }  // namespace
 
