@@ -74,21 +74,24 @@ void describe(Piece& piece, const LabelledMesh& mesh, const CylFrame& frame, con
 }
 
 // Hysteresis: each piece takes in the triangles of the parts being cut
-// that are joined to it and whose farthest vertex is beyond `low`, breadth
-// first from all pieces at once (a triangle goes to the piece that reaches
-// it first; pieces in their sorted order, so the result is deterministic).
-// Never into another piece or a bump (appendage triangles), so pieces stay
-// apart and a belly fairing beside a wing root stays skin; the class was
-// decided on the seeds alone.
+// that are joined to it and whose farthest vertex is beyond `low`, or
+// whose nearest is deeper than `deep` inside the skin (the piece running on
+// inside the body: a wing box, a tailplane's carry-through; the skin's
+// own triangles lie on the model, within the tolerance), breadth first from all pieces at once
+// (a triangle goes to the piece that reaches it first; pieces in their
+// sorted order, so the result is deterministic). Never into another piece
+// or a bump (appendage triangles), so pieces stay apart and a belly fairing
+// beside a wing root stays skin; the class was decided on the seeds alone.
 void growRoots(std::vector<Piece>& pieces, const LabelledMesh& mesh, const std::vector<bool>& cut,
                const std::vector<std::uint8_t>& appendage, const std::vector<double>& dist,
-               const std::vector<std::uint32_t>& weld, double low) {
+               const std::vector<std::uint32_t>& weld, double low, double deep) {
   const std::size_t nf = mesh.faces.size();
   std::vector<std::vector<std::uint32_t>> faces_of(mesh.vertices.size());  // candidates per welded vertex
   for (std::size_t f = 0; f < nf; ++f) {
     if (!cut[mesh.face_part[f]] || appendage[f]) continue;
     const auto& t = mesh.faces[f];
-    if (std::max({dist[t[0]], dist[t[1]], dist[t[2]]}) <= low) continue;
+    const auto [lo, hi] = std::minmax({dist[t[0]], dist[t[1]], dist[t[2]]});
+    if (hi <= low && lo >= -deep) continue;  // on the skin
     for (std::uint32_t v : t) faces_of[weld[v]].push_back(std::uint32_t(f));
   }
   std::vector<std::uint8_t> taken(nf, 0);
@@ -179,7 +182,8 @@ SegmentReport segmentMesh(LabelledMesh& mesh, LabelTable& labels, const CylFrame
   }
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const Piece& a, const Piece& b) { return a.info.area > b.info.area; });
-  if (s.root_grow < 1 && !pieces.empty()) growRoots(pieces, mesh, cut, appendage, dist, weld, s.root_grow * rep.tolerance);
+  if (s.root_grow < 1 && !pieces.empty())
+    growRoots(pieces, mesh, cut, appendage, dist, weld, s.root_grow * rep.tolerance, s.root_deep * rep.tolerance);
 
   const std::size_t original_parts = mesh.parts.size();
   auto newPart = [&](const MeshPart& from, const std::string& name, LabelId l, const std::string& rule) {

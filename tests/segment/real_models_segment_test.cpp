@@ -74,15 +74,17 @@ void namedPartsCase(const Named& n, double min_iou) {
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// Not yet the 0.85: 0.710 on this coarse grid, 0.748 at the paper's
-// (0.61 before the pieces grew into their roots' near-skin triangles,
-// SegmentSettings::root_grow; 0.49 before a compact piece short of
-// bump_reach, the stowed refuelling boom, became an obstacle instead of
-// skin). What is left is the outline of thin footprints, a cell either way,
-// and on this grid the rules' boom footprint: with attach_tol 0.72 m the
-// boom, lying along the narrow tail cone, is "within" the skin all round
-// it. Held so that it does not get worse.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.68); }
+// The 0.85 at the paper's grid: 0.972 (0.748 before the pieces
+// took in their triangles running on inside the body, the wing box and the
+// tailplane's carry-through, SegmentSettings::root_deep; 0.61 before they
+// grew into their roots' near-skin triangles, root_grow). Not on this
+// coarse grid: 0.754 (0.710 before), every footprint cell agrees but the
+// rules' boom footprint, a ring all round the narrow tail cone with
+// attach_tol 0.72 m, while the skin model fitted to the coarser samples
+// follows the boom (no piece). Each held so that it does not get worse.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) {
+  namedPartsCase(kA330, std::getenv("CLIMBCOVER_SEGMENT_FULL") ? 0.95 : 0.74);
+}
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 

@@ -94,6 +94,29 @@ TEST(SegmentMesh, GeometryAndAutoAgreeOnANamedBody) {
   EXPECT_TRUE(a.guard.ok());
 }
 
+TEST(SegmentMesh, AWingBoxRunningOnInsideTheBodyStaysWithTheWing) {
+  // The wing as three boxes joined end to end (shared corners): the middle
+  // one lies wholly inside the barrel, 0.4 m and more under the skin, like
+  // an AC3D wing whose root runs on through the fuselage. Its triangles are
+  // nowhere outside the skin, but they are the wing's, not skin: as skin
+  // they would enter the body's frame fit and lose the hidden root.
+  const fs::path d = tempDir("seg-wingbox");
+  writeObj(d / "plane.obj",
+           {join("7X7", {cone("n", 2.0, 0.0, 3.0, 48), cylinder("c", 2.0, 0.0, 20.0, 48, 40),
+                         box("wl", {8, -0.45, -10}, {11, -0.15, -1.5}), box("wm", {8, -0.45, -1.5}, {11, -0.15, 1.5}),
+                         box("wr", {8, -0.45, 1.5}, {11, -0.15, 10}), box("f", {16, 1.5, -0.1}, {19, 6, 0.1})})});
+  const PrepareResult r = prepare(d / "plane.obj", coarse(SegmentMode::kAuto));
+  ASSERT_TRUE(r.segmentation.changed);
+  std::size_t inside = 0;
+  for (std::size_t k = 0; k < r.cloud.size(); ++k) {
+    const Eigen::Vector3f& p = r.cloud.points[k];
+    if (p.x() < 8.01f || p.x() > 10.99f || p.y() < -0.46f || p.y() > -0.14f || std::abs(p.z()) > 1.4f) continue;
+    ++inside;
+    EXPECT_EQ(r.cloud.labels[k], label::kWing) << p.transpose();
+  }
+  EXPECT_GT(inside, 50u);
+}
+
 TEST(SegmentMesh, RefusesWhatIsNoFuselage) {
   // A wing alone and a squat body, unnamed: nothing to unfold.
   const fs::path d = tempDir("seg-bad");

@@ -59,6 +59,15 @@ struct SegmentSettings {
   // 0.1; at 0.1 the 787's fin merged into another piece, at 0 the pieces
   // chained into the skin (0.22). 0.3 keeps a margin from both.
   double root_grow = 0.3;
+  // The other half of the hysteresis (relative to the tolerance): a piece
+  // also takes in the triangles joined to it that have a vertex deeper than
+  // this inside the skin. They are the piece running on inside the body (a
+  // wing box, a tailplane's carry-through), which a part name would have
+  // kept with the piece: as skin they entered the body's frame fit and lost
+  // the hidden root that the unfolding keeps within attach_tol under the
+  // skin. The A330-MRTT with names ignored: IoU 0.748 without, 0.972 at 1
+  // (0.987 at 0.3, 0.959 at 2, 0.868 at 8). 1: as far in as out.
+  double root_deep = 1.0;
   SkinModelSettings skin;
 };
 
