@@ -103,7 +103,7 @@ void sayPieces(const Progress& progress, const LabelTable& labels, const Segment
 
 // Cuts the skin parts of d.mesh into skin and appendages (segment_mesh.hpp);
 // true when a triangle changed label.
-bool segment(DenseMesh& d, const PrepareSettings& s, const fs::path& input, const Progress& progress,
+bool segment(DenseMesh& d, const PrepareSettings& s, double h, const fs::path& input, const Progress& progress,
              std::vector<StepTime>* timings) {
   Timer t(timings, "segment");
   const bool geometry = s.segment.mode == SegmentMode::kGeometry;
@@ -113,11 +113,26 @@ bool segment(DenseMesh& d, const PrepareSettings& s, const fs::path& input, cons
     segmentable[p] = !part.dropped && (geometry || part.label == label::kFuselage);
   }
   // The skin model is fitted to the points that may be skin: every kept
-  // part's in geometry mode, the fuselage's otherwise.
+  // part's in geometry mode, the fuselage's otherwise; sampled at least two
+  // to a model slice whatever the grid, so that a coarse grid segments as
+  // the paper's does. At 0.36 m (a 0.72 m grid) a slice's sectors were
+  // thin and the model followed the A330-MRTT's boom along the narrow tail
+  // cone (no boom piece: IoU 0.754 against 0.974). Past --max-points, the
+  // grid's own samples. Its time is the segment step's.
+  const double fine = 0.5 * s.segment.skin.slice;
+  LabelledCloud finer;
+  if (h > fine * 1.001) {
+    try {
+      finer = densify(d.mesh, fine, s.max_points);
+    } catch (const InputError&) {
+      finer = {};
+    }
+  }
+  const LabelledCloud& from = finer.size() > 0 ? finer : d.cloud;
   std::vector<Eigen::Vector3d> pts;
-  pts.reserve(d.cloud.size());
-  for (std::size_t k = 0; k < d.cloud.size(); ++k)
-    if (geometry || d.cloud.labels[k] == label::kFuselage) pts.push_back(d.cloud.points[k].cast<double>());
+  pts.reserve(from.size());
+  for (std::size_t k = 0; k < from.size(); ++k)
+    if (geometry || from.labels[k] == label::kFuselage) pts.push_back(from.points[k].cast<double>());
   d.segmentation = namingInput(input, [&] { return segmentMesh(d.mesh, d.labels, d.frame, pts, segmentable, s.segment); });
   sayPieces(progress, d.labels, d.segmentation, "triangles");
   return d.segmentation.changed;
@@ -212,7 +227,7 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
       Timer t(timings, "frame");
       d.frame = namingInput(input, [&] { return chooseFrame(d.cloud, d.labels, s.frame); });
     }
-    if (pass == 0 && segmenting && segment(d, s, input, progress, timings)) {
+    if (pass == 0 && segmenting && segment(d, s, h, input, progress, timings)) {
       // Appendages are no longer fuselage: the body, its frame and rho_max change.
       {
         Timer t(timings, "densify (segmented)");

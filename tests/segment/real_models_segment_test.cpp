@@ -74,17 +74,15 @@ void namedPartsCase(const Named& n, double min_iou) {
 }  // namespace
 
 TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kExample, 0.85); }
-// The 0.85 at the paper's grid: 0.972 (0.748 before the pieces
-// took in their triangles running on inside the body, the wing box and the
-// tailplane's carry-through, SegmentSettings::root_deep; 0.61 before they
-// grew into their roots' near-skin triangles, root_grow). Not on this
-// coarse grid: 0.754 (0.710 before), every footprint cell agrees but the
-// rules' boom footprint, a ring all round the narrow tail cone with
-// attach_tol 0.72 m, while the skin model fitted to the coarser samples
-// follows the boom (no piece). Each held so that it does not get worse.
-TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) {
-  namedPartsCase(kA330, std::getenv("CLIMBCOVER_SEGMENT_FULL") ? 0.95 : 0.74);
-}
+// The 0.85: 0.972 at the paper's grid, 0.974 on this coarse one
+// (0.748 and 0.710 before the pieces took in their triangles running on
+// inside the body, the wing box and the tailplane's carry-through,
+// SegmentSettings::root_deep, and before the skin model was fitted to
+// samples at most 0.12 m apart on every grid: on this one, at 0.36 m, it
+// followed the boom along the narrow tail cone and found no boom piece;
+// 0.61 before the pieces grew into their roots' near-skin triangles,
+// root_grow). What is left is a few boom cells at the front of its root.
+TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.95); }
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 
