@@ -65,7 +65,9 @@ TEST(Spacing, FollowsTheSkinWhereItIsInclinedToTheAxis) {
   for (std::size_t n = 1; n < l.columns.size(); ++n) {
     const int p = l.columns[n - 1], c = l.columns[n];
     EXPECT_LE(worstArc(a, p, c), pitch + 1e-9) << "columns " << p << ".." << c;
-    if (c + 1 < g.j_max && n + 1 < l.columns.size()) EXPECT_GT(worstArc(a, p, c + 1), pitch) << "not the farthest";
+    if (c + 1 < g.j_max && n + 1 < l.columns.size()) {
+      EXPECT_GT(worstArc(a, p, c + 1), pitch) << "not the farthest";
+    }
   }
   int cone = 0, barrel = 0;
   for (int c : l.columns) (c < 20 ? cone : barrel)++;
