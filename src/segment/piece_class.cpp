@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "climbcover/core/error.hpp"
@@ -30,10 +31,12 @@ void requireFuselage(const SkinModel& skin, const std::string& remedy) {
   if (!skin.fitted())
     throw InputError("not a fuselage: no cross-section along the axis is a closed curve (a wing or a plate alone?); " +
                      remedy);
-  if (!slender(skin))
-    throw InputError("not a fuselage: the body is " + std::to_string(skin.zMax() - skin.zMin()) + " m long and " +
-                     std::to_string(2 * skin.maxRadius()) + " m across (a fuselage is at least " +
+  if (!slender(skin)) {
+    char size[96];
+    std::snprintf(size, sizeof size, "%.1f m long and %.1f m across", skin.zMax() - skin.zMin(), 2 * skin.maxRadius());
+    throw InputError(std::string("not a fuselage: the body is ") + size + " (a fuselage is at least " +
                      std::to_string(int(kMinSlenderness)) + " diameters long); " + remedy);
+  }
 }
 
 void begin(SegmentReport& rep, const SkinModel& skin, const SegmentSettings& s) {
@@ -72,12 +75,19 @@ void ShapeSums::finish(Appendage& a) const {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
     a.flatness = ev[1] > 0 ? std::sqrt(ev[0] / ev[1]) : 0;
+    a.width = std::sqrt(ev[1]);
   }
 }
 
 bool isBump(const Appendage& a, const SegmentReport& rep, const SegmentSettings& s) {
   if (a.reach >= s.bump_reach * rep.barrel_radius) return false;
-  return a.flatness < kPlate || a.reach < kSolidClearance * rep.tolerance;
+  // A solid stands out at least as far as it is broad (a stowed boom: 0.20 m
+  // wide, 0.45 m out). A swelling is broader than it is high, whatever its
+  // flatness: the A350's wing-body fairing sides (0.85 m wide, 0.67 m out,
+  // flatness 0.45) as obstacles ringed the belly with footprint and cut 594
+  // of its cells off the plan.
+  const bool solid = a.flatness >= kPlate && a.width <= a.reach;
+  return !solid || a.reach < kSolidClearance * rep.tolerance;
 }
 
 LabelId appendageLabel(LabelTable& labels) {

@@ -42,9 +42,10 @@ void begin(SegmentReport& rep, const SkinModel& skin, const SegmentSettings& s);
 
 // A piece that stays skin: reaching out less than bump_reach of the barrel
 // radius, and a sheet (flatness below the plate limit: a belly fairing, a
-// blister follows the skin) or hardly out of the tolerance. A compact
-// solid clear of the tolerance (a stowed refuelling boom, an antenna, a
-// probe) is an obstacle however short.
+// blister follows the skin), a swelling broader (width) than it reaches
+// out, or hardly out of the tolerance. A compact solid clear of the
+// tolerance and standing out at least as far as it is broad (a stowed
+// refuelling boom, an antenna, a probe) is an obstacle however short.
 bool isBump(const Appendage& a, const SegmentReport& rep, const SegmentSettings& s);
 
 // The "appendage" label, added to the table on first use.

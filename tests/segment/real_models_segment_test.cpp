@@ -66,9 +66,9 @@ void namedPartsCase(const Named& n, double min_iou) {
     std::printf("geometry's footprint samples where the rules have no attached footprint:\n");
     test::printLostSamples(geo.assets.grid, geo.cloud, rules.assets.grid, rules.cloud, geo.report.attach_tol);
     for (const auto& p : geo.segmentation.pieces)
-      std::printf("piece %s from %s: %zu seed triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f\n",
+      std::printf("piece %s from %s: %zu seed triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f, width %.2f\n",
                   geo.assets.grid.labels.name(p.label).c_str(), p.part.c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
-                  p.azimuth_deg, p.reach, p.flatness);
+                  p.azimuth_deg, p.reach, p.flatness, p.width);
   }
 }
 }  // namespace
@@ -83,6 +83,52 @@ TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedP
 // 0.61 before the pieces grew into their roots' near-skin triangles,
 // root_grow). What is left is a few boom cells at the front of its root.
 TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.95); }
+
+// Other FlightGear models with named parts (not fetched by tools/fetch-models;
+// docs/segmentation.md lists them): CLIMBCOVER_SEGMENT_NAMED="a.ac,b.ac" prints,
+// for each, the attached-obstacle IoU of --segment geometry against --segment
+// rules (built-in rules), the rules' guard and auto's, and the pieces found.
+TEST(SegmentNamedParts, OtherModelsGivenByTheEnvironment) {
+  const char* list = std::getenv("CLIMBCOVER_SEGMENT_NAMED");
+  if (!list || !*list) GTEST_SKIP() << "CLIMBCOVER_SEGMENT_NAMED names no model";
+  std::string all = list;
+  for (std::size_t at = 0; at <= all.size();) {
+    const std::size_t end = std::min(all.find(',', at), all.size());
+    const fs::path mesh = all.substr(at, end - at);
+    at = end + 1;
+    if (mesh.empty()) continue;
+    try {
+      const PrepareResult autos = prepare(mesh, settings(SegmentMode::kAuto));
+      if (std::getenv("CLIMBCOVER_SEGMENT_DIFF"))
+        for (const auto& p : autos.segmentation.pieces)
+          std::printf("  auto piece %s: %zu triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f, width %.2f\n",
+                      autos.assets.grid.labels.name(p.label).c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
+                      p.azimuth_deg, p.reach, p.flatness, p.width);
+      std::printf("%s: auto: largest jump %.2f m (%zu pairs > 1 m), %zu appendages\n", mesh.filename().c_str(),
+                  autos.guard.max_jump, autos.guard.jump_pairs, autos.segmentation.pieces.size());
+      const PrepareResult rules = prepare(mesh, settings(SegmentMode::kRules));
+      const PrepareResult geo = prepare(mesh, settings(SegmentMode::kGeometry));
+      std::size_t ra = 0, ga = 0;
+      for (LabelId l : rules.assets.grid.label) ra += rules.assets.grid.labels.find(l) && rules.assets.grid.labels.find(l)->attached;
+      for (LabelId l : geo.assets.grid.label) ga += geo.assets.grid.labels.find(l) && geo.assets.grid.labels.find(l)->attached;
+      std::printf("%s: IoU geometry vs rules %.3f (attached cells %zu rules, %zu geometry); auto vs rules %.3f, "
+                  "auto changed %d; largest jump rules %.2f m (%zu pairs > 1 m), auto %.2f (%zu), geometry %.2f (%zu)\n",
+                  mesh.filename().c_str(), test::attachedIoU(rules.assets.grid, geo.assets.grid), ra, ga,
+                  test::attachedIoU(rules.assets.grid, autos.assets.grid), int(autos.segmentation.changed),
+                  rules.guard.max_jump, rules.guard.jump_pairs, autos.guard.max_jump, autos.guard.jump_pairs,
+                  geo.guard.max_jump, geo.guard.jump_pairs);
+      if (std::getenv("CLIMBCOVER_SEGMENT_DIFF")) {
+        test::printAttachedDiff(rules.assets.grid, geo.assets.grid);
+        for (const auto& p : geo.segmentation.pieces)
+          std::printf("  piece %s: %zu triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f, width %.2f\n",
+                      geo.assets.grid.labels.name(p.label).c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
+                      p.azimuth_deg, p.reach, p.flatness, p.width);
+      }
+    } catch (const std::exception& e) {
+      std::printf("%s: %s\n", mesh.filename().c_str(), e.what());
+    }
+  }
+}
 
 class OnePiece : public ::testing::TestWithParam<const char*> {};
 
@@ -115,6 +161,55 @@ TEST_P(OnePiece, SkinIsSmoothAndRootsAreObstacles) {
   EXPECT_GT(wing_left, 10u);
   EXPECT_GT(wing_right, 10u);
   EXPECT_GT(fin, 5u);
+  // The skin is one walkable region: footprints do not ring off a part of it
+  // (the A350's fairing sides, as obstacles, cut 594 belly cells off the
+  // default plan). Walkable: a traversable cell whose neighbours within
+  // kClear cells (theta periodic; beyond the axial ends counts as free) are
+  // traversable too, the robot's clearance from obstacles (0.3 m, about
+  // 1.5 cells of the paper's grid; none on the coarse one, whose 0.72 m
+  // cells are wider than it). Islands: walkable cells outside the largest
+  // 4-connected walkable region. Measured: at most 1 cell on the six at the
+  // paper's grid; 1696 (7.5 %) on the A350 when its fairing sides were
+  // obstacles.
+  const int kClear = g.geometry.dz <= 0.3 ? 1 : 0;
+  const GridGeometry& gg = g.geometry;
+  std::vector<int> comp(gg.cells(), -1);
+  std::vector<std::size_t> sizes, stack;
+  auto free = [&](std::size_t c) { return g.labels.traversable(g.label[c]) && std::isfinite(g.radius[c]); };
+  auto walk = [&](std::size_t c) {
+    const CellIndex ij = gg.cell(c);
+    for (int di = -kClear; di <= kClear; ++di)
+      for (int dj = -kClear; dj <= kClear; ++dj) {
+        const int j = ij.j + dj;
+        if (j >= 0 && j < gg.j_max && !free(gg.index(gg.wrapRow(ij.i + di), j))) return false;
+      }
+    return true;
+  };
+  for (std::size_t c0 = 0; c0 < gg.cells(); ++c0) {
+    if (comp[c0] >= 0 || !walk(c0)) continue;
+    const int id = int(sizes.size());
+    sizes.push_back(0);
+    stack = {c0};
+    comp[c0] = id;
+    while (!stack.empty()) {
+      const std::size_t c = stack.back();
+      stack.pop_back();
+      ++sizes.back();
+      const CellIndex ij = gg.cell(c);
+      const int ni[4] = {gg.wrapRow(ij.i + 1), gg.wrapRow(ij.i - 1), ij.i, ij.i};
+      const int nj[4] = {ij.j, ij.j, ij.j + 1, ij.j - 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nj[k] < 0 || nj[k] >= gg.j_max) continue;
+        const std::size_t n = gg.index(ni[k], nj[k]);
+        if (comp[n] < 0 && walk(n)) comp[n] = id, stack.push_back(n);
+      }
+    }
+  }
+  std::size_t total = 0, largest = 0;
+  for (std::size_t n : sizes) total += n, largest = std::max(largest, n);
+  std::printf("  %zu walkable cells, %zu outside the largest walkable region (%zu regions)\n", total, total - largest,
+              sizes.size());
+  EXPECT_LE(double(total - largest), 0.01 * double(total));
 }
 
 INSTANTIATE_TEST_SUITE_P(FlightGear, OnePiece,

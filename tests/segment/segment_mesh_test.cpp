@@ -134,3 +134,33 @@ TEST(SegmentMesh, RefusesWhatIsNoFuselage) {
     }
   }
 }
+
+// What stays skin among the pieces reaching out less than a quarter of the
+// barrel radius (piece_class.hpp, internal to src/segment): the figures of
+// pieces measured on the FlightGear models (docs/segmentation.md).
+#include "../../src/segment/piece_class.hpp"
+
+TEST(PieceClass, ARodStandingOutIsAnObstacleAndABroadSwellingIsSkin) {
+  SegmentSettings s;
+  auto rep = [](double radius) {
+    SegmentReport r;
+    r.barrel_radius = radius;
+    r.tolerance = std::max(0.1, 0.05 * radius);
+    return r;
+  };
+  auto piece = [](double reach, double flatness, double width) {
+    Appendage a;
+    a.reach = reach, a.flatness = flatness, a.width = width;
+    return a;
+  };
+  // The A330-MRTT's stowed boom: compact, 0.20 m wide, 0.45 m out of a 2.8 m barrel.
+  EXPECT_FALSE(segment_detail::isBump(piece(0.45, 0.48, 0.20), rep(2.8), s));
+  // The A350's wing-body fairing sides: as compact, but 0.85 m wide for 0.67 m out of a 3.0 m barrel.
+  EXPECT_TRUE(segment_detail::isBump(piece(0.67, 0.45, 0.85), rep(3.0), s));
+  // A sheet (a belly fairing, a blister) is skin however narrow; a solid hardly out of the tolerance too.
+  EXPECT_TRUE(segment_detail::isBump(piece(0.67, 0.20, 0.30), rep(3.0), s));
+  EXPECT_TRUE(segment_detail::isBump(piece(0.25, 0.90, 0.10), rep(3.0), s));
+  // At or beyond a quarter of the radius nothing is a bump, broad or not.
+  EXPECT_FALSE(segment_detail::isBump(piece(0.75, 0.45, 2.00), rep(3.0), s));
+  EXPECT_FALSE(segment_detail::isBump(piece(0.75, 0.10, 2.00), rep(3.0), s));
+}

@@ -81,6 +81,7 @@ struct Appendage {
   double azimuth_deg = 0;   // area-weighted direction from the skin's centre; 90 = top
   double reach = 0;         // largest distance outside the skin model, m
   double flatness = 0;      // sqrt(smallest / middle eigenvalue) of its area: 0 = a plate
+  double width = 0;         // sqrt(middle eigenvalue) of its area, m: a rod's is its thickness, a sheet's its breadth
 };
 
 struct SegmentReport {
