@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -210,6 +211,16 @@ CylFrame chooseFrame(const LabelledCloud& cloud, const LabelTable& labels, const
   const Eigen::Vector3d up = settings.up ? *settings.up : defaultUp(axis);
   if (!origin.allFinite()) throw InputError("--origin", "must be a finite point");
   if (!up.allFinite()) throw InputError("--up", "must be a finite vector");
+  // An up within a few degrees of the fitted axis (--up x on an aircraft
+  // along x, whose fitted axis is 1e-7 off +x) passes CylFrame's exact test
+  // and gives an arbitrary up: refused like an exactly parallel one.
+  constexpr double kMinUpAngleDeg = 10;
+  if (up.norm() > 0 && std::abs(up.normalized().dot(axis.normalized())) > std::cos(kMinUpAngleDeg * M_PI / 180)) {
+    char dir[96];
+    std::snprintf(dir, sizeof dir, "%.3f,%.3f,%.3f", axis.x() + 0.0, axis.y() + 0.0, axis.z() + 0.0);
+    throw InputError("--up", "is within " + std::to_string(int(kMinUpAngleDeg)) + " deg of the axis (" + dir +
+                                 "): give a direction across it, such as y or z");
+  }
   try {
     return CylFrame(origin, axis, up);
   } catch (const std::invalid_argument&) {

@@ -79,4 +79,16 @@ TEST(SegmentCli, UpTakesAxisNames) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--up"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(d / "c"));
+  // Along the barrel's axis (x here), or nearly: no up to take, said so.
+  for (const char* along : {"x", "-x", "1,0.05,0"}) {
+    const CliResult par = runCli(args({"prepare", mesh.string(), "--up", along, "-q", "-o", (d / "c").string()}), d / "c4");
+    EXPECT_EQ(par.status, 2) << along;
+    EXPECT_NE(par.err.find("--up"), std::string::npos) << par.err;
+    EXPECT_NE(par.err.find("axis"), std::string::npos) << par.err;
+    EXPECT_FALSE(fs::exists(d / "c"));
+  }
+  // -y turns the grid over: the same cells, in another order.
+  const CliResult down = runCli(args({"prepare", mesh.string(), "--up", "-y", "-q", "-o", (d / "e").string()}), d / "c5");
+  ASSERT_EQ(down.status, 0) << down.err;
+  EXPECT_EQ(fs::file_size(d / "e" / "radius.tiff"), fs::file_size(d / "a" / "radius.tiff"));
 }
