@@ -226,9 +226,14 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
     sampled = importAndDensify(mesh, ds, {}, nullptr).cloud;
   }
   const std::vector<Eigen::Vector3f>& source = full ? sampled.points : truth.cloud.points;
-  const Eigen::Isometry3d move =
-      Eigen::Translation3d(3, -5, 2) * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized());
+  // CLIMBCOVER_SCAN_SEED and CLIMBCOVER_SCAN_TURN (radians) give other
+  // noise and another turn, to see how much the figures move with them.
+  const char* seed = std::getenv("CLIMBCOVER_SCAN_SEED");
+  const char* turn = std::getenv("CLIMBCOVER_SCAN_TURN");
+  const Eigen::Isometry3d move = Eigen::Translation3d(3, -5, 2) *
+      Eigen::AngleAxisd(turn ? std::atof(turn) : 0.5, Eigen::Vector3d(1, 2, 3).normalized());
   Noise noise;
+  if (seed) noise.g.seed(std::uint32_t(std::atol(seed)));
   std::vector<Eigen::Vector3f> pts;
   for (const auto& p : source) {
     const Eigen::Vector3d q = move * p.cast<double>();
@@ -240,6 +245,16 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   PrepareSettings ss = s;
   ss.rules.clear();
   ss.segment.mode = SegmentMode::kAuto;
+  // The scan's up is the mesh's turned with it (`--up`, as the one who made
+  // the scan knows it), so that both grids' theta rows cut the aircraft at
+  // the same azimuths. With the default up (+y of the turned cloud) the rows
+  // fall at an arbitrary phase and every outline moves by up to half a
+  // cell: the mesh's own labelled cloud, turned and unfolded so, scores
+  // only 0.905 (turn 0.5) and 0.866 (turn 1.1) against the mesh
+  // (CLIMBCOVER_SCAN_CONTROL=1), and the scan 0.830 to 0.857 over five
+  // noise seeds and turns (CLIMBCOVER_SCAN_DEFAULT_UP=1; with the up,
+  // 0.883 to 0.895; docs/segmentation.md).
+  if (!std::getenv("CLIMBCOVER_SCAN_DEFAULT_UP")) ss.frame.up = move.linear() * truth.assets.grid.frame.ey();
   const PrepareResult scan = prepare(dir / "scan.ply", ss);
   EXPECT_FALSE(scan.labelled_cloud);
   ASSERT_TRUE(scan.segmentation.changed);
@@ -249,16 +264,32 @@ TEST(SegmentScan, NoisyMovedExampleScanGivesTheMeshsAttachedObstacles) {
   // can see them. The mesh's wing runs on under the belly fairing, within
   // attach_tol below its skin; without the attached points deeper than
   // 5 cm under their cell's skin the footprints are where the parts meet
-  // the visible skin (the IoU is 0.857 for 1 to 5 cm, docs/segmentation.md).
+  // the visible skin (with the default up the IoU was 0.857 for 1 to 5 cm, docs/segmentation.md).
   const GridAssets seen = test::visibleFootprints(truth.assets.grid, truth.cloud, s.unfold, 0.05);
   const double iou_seen = test::attachedIoU(seen, scan.assets.grid, move);
   const double hidden_share = 1 - test::attachedIoU(truth.assets.grid, seen);
   std::printf("  against the mesh's visible footprints %.3f (the hidden part: %.1f %% of the mesh's)\n", iou_seen,
               100 * hidden_share);
-  // Measured 0.857 at the full size (the 0.85), 0.80 on the CI
-  // grid, whose 0.72 m cells put every outline a large share of a cell
-  // either way. Against the whole mesh footprints, hidden part included:
-  // 0.80 and 0.63, held so that they do not get worse.
+  // Measured 0.883 to 0.895 at the full size over four noise seeds and
+  // turns (the 0.85), 0.816 to 0.881 on the CI grid, whose 0.72 m
+  // cells put every outline a large share of a cell either way. Against the
+  // whole mesh footprints, hidden part included: 0.81 to 0.82 and 0.62 to
+  // 0.66, held so that they do not get worse.
+  // CLIMBCOVER_SCAN_CONTROL=1: the mesh's own labelled dense cloud, turned
+  // the same way, against the mesh: what the comparison itself loses.
+  if (std::getenv("CLIMBCOVER_SCAN_CONTROL")) {
+    LabelledCloud turned = truth.cloud;
+    for (std::size_t k = 0; k < turned.size(); ++k) {
+      turned.points[k] = (move * turned.points[k].cast<double>()).cast<float>();
+      turned.normals[k] = (move.linear() * turned.normals[k].cast<double>()).cast<float>();
+    }
+    cloud::writeLabelledCloud(dir / "turned.pcd", turned);
+    PrepareSettings cs = s;
+    cs.frame.up = ss.frame.up;
+    const PrepareResult control = prepare(dir / "turned.pcd", cs);
+    std::printf("  control: the mesh's labelled cloud turned, against the mesh %.3f\n",
+                test::attachedIoU(truth.assets.grid, control.assets.grid, move));
+  }
   EXPECT_GE(iou_seen, full ? 0.85 : 0.78);
   EXPECT_GE(iou, full ? 0.78 : 0.60);
   EXPECT_GT(hidden_share, full ? 0.05 : 0.2) << "the mesh's footprints do include wing hidden under the skin";
