@@ -85,29 +85,34 @@ TEST(SegmentNamedParts, ExampleAutoIsRulesAndGeometryFindsItsObstacles) { namedP
 TEST(SegmentNamedParts, A330MrttAutoIsRulesAndGeometryFindsItsObstacles) { namedPartsCase(kA330, 0.95); }
 
 // Other FlightGear models with named parts (not fetched by tools/fetch-models;
-// docs/segmentation.md lists them): CLIMBCOVER_SEGMENT_NAMED="a.ac,b.ac" prints,
-// for each, the attached-obstacle IoU of --segment geometry against --segment
-// rules (built-in rules), the rules' guard and auto's, and the pieces found.
+// docs/segmentation.md lists them): CLIMBCOVER_SEGMENT_NAMED="a.ac,b.ac=rules.yaml"
+// prints, for each, the attached-obstacle IoU of --segment geometry against
+// --segment rules (built-in rules, or the file after '='), the rules' guard
+// and auto's, and (CLIMBCOVER_SEGMENT_DIFF=1) the pieces found.
 TEST(SegmentNamedParts, OtherModelsGivenByTheEnvironment) {
   const char* list = std::getenv("CLIMBCOVER_SEGMENT_NAMED");
   if (!list || !*list) GTEST_SKIP() << "CLIMBCOVER_SEGMENT_NAMED names no model";
   std::string all = list;
   for (std::size_t at = 0; at <= all.size();) {
     const std::size_t end = std::min(all.find(',', at), all.size());
-    const fs::path mesh = all.substr(at, end - at);
+    // "mesh.ac" (built-in rules) or "mesh.ac=rules.yaml".
+    const std::string item = all.substr(at, end - at);
     at = end + 1;
+    const std::size_t eq = item.find('=');
+    const fs::path mesh = item.substr(0, eq);
+    const fs::path rules_file = eq == std::string::npos ? fs::path() : fs::path(item.substr(eq + 1));
     if (mesh.empty()) continue;
     try {
-      const PrepareResult autos = prepare(mesh, settings(SegmentMode::kAuto));
+      const PrepareResult autos = prepare(mesh, settings(SegmentMode::kAuto, rules_file));
       if (std::getenv("CLIMBCOVER_SEGMENT_DIFF"))
         for (const auto& p : autos.segmentation.pieces)
-          std::printf("  auto piece %s: %zu triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f, width %.2f\n",
-                      autos.assets.grid.labels.name(p.label).c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
+          std::printf("  auto piece %s from %s: %zu triangles, %.2f m^2, z %.2f..%.2f, azimuth %.0f, reach %.2f, flatness %.2f, width %.2f\n",
+                      autos.assets.grid.labels.name(p.label).c_str(), p.part.c_str(), p.triangles, p.area, p.z_lo, p.z_hi,
                       p.azimuth_deg, p.reach, p.flatness, p.width);
       std::printf("%s: auto: largest jump %.2f m (%zu pairs > 1 m), %zu appendages\n", mesh.filename().c_str(),
                   autos.guard.max_jump, autos.guard.jump_pairs, autos.segmentation.pieces.size());
-      const PrepareResult rules = prepare(mesh, settings(SegmentMode::kRules));
-      const PrepareResult geo = prepare(mesh, settings(SegmentMode::kGeometry));
+      const PrepareResult rules = prepare(mesh, settings(SegmentMode::kRules, rules_file));
+      const PrepareResult geo = prepare(mesh, settings(SegmentMode::kGeometry, rules_file));
       std::size_t ra = 0, ga = 0;
       for (LabelId l : rules.assets.grid.label) ra += rules.assets.grid.labels.find(l) && rules.assets.grid.labels.find(l)->attached;
       for (LabelId l : geo.assets.grid.label) ga += geo.assets.grid.labels.find(l) && geo.assets.grid.labels.find(l)->attached;
