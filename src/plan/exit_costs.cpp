@@ -1,6 +1,7 @@
 #include "climbcover/plan/exit_costs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -125,24 +126,36 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
 // this pass settles every free cell of the grid. Its own per-cell record
 // (cost, cost back, label) instead of the search state plus two arrays: one
 // memory access per neighbour instead of three, which on 10 M cells (a
-// cache miss each) was most of the flood's time.
+// cache miss each) was most of the flood's time. A blocked cell costs
+// -infinity, so the one test "cheaper than what it has" also skips it; each
+// row's eight step costs, both ways, are taken once (the same products).
 std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
   constexpr double kUnreached = std::numeric_limits<double>::infinity();
-  detail::assignLarge(cells, state_.size(), FloodCell{kUnreached, 0.0, -1, 0});
+  detail::assignLarge(cells, state_.size(), FloodCell{-kUnreached, 0.0, -1});
   struct Entry {
     double g;
     std::uint32_t idx;
+    std::int32_t row;
   };
+  const std::size_t height = state_.size() / width_;
+  // Per padded row r and direction k: the step r -> r + kDi[k] (it enters
+  // the neighbour's row) and the step back (it enters row r).
+  std::vector<std::array<double, 8>> enter(height), leave(height);
+  for (std::size_t r = 1; r + 1 < height; ++r)
+    for (int k = 0; k < 8; ++k) {
+      enter[r][std::size_t(k)] = weight_[r + std::size_t(kDi[k])] * kLen[k];
+      leave[r][std::size_t(k)] = weight_[r] * kLen[k];
+    }
   std::vector<Entry> ring[4];
   std::size_t pending = 0;
   for (std::size_t k = 0; k < state_.size(); ++k) {
     const std::int32_t t = state_[k].target;
     if (t == kBlocked) continue;
-    cells[k].open = 1;
+    cells[k].g = kUnreached;
     if (t < 0) continue;
     cells[k].g = 0;
     cells[k].label = t;
-    ring[0].push_back({0.0, std::uint32_t(k)});
+    ring[0].push_back({0.0, std::uint32_t(k), std::int32_t(k / width_)});
     ++pending;
   }
   std::size_t expanded = 0;
@@ -153,18 +166,17 @@ std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
       const FloodCell from = cells[e.idx];
       if (e.g > from.g) continue;  // stale
       ++expanded;
-      const int row = int(e.idx / width_);
+      const std::array<double, 8>& up = enter[std::size_t(e.row)];
+      const std::array<double, 8>& down = leave[std::size_t(e.row)];
       for (int k = 0; k < 8; ++k) {
         const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
         FloodCell& c = cells[nb];
-        if (!c.open) continue;
-        const int nr = row + kDi[k];
-        const double gn = e.g + weight_[std::size_t(nr)] * kLen[k];
-        if (gn >= c.g) continue;
+        const double gn = e.g + up[std::size_t(k)];
+        if (!(gn < c.g)) continue;  // not cheaper, or blocked
         c.g = gn;
         c.label = from.label;
-        c.back = from.back + weight_[std::size_t(row)] * kLen[k];  // the step nb -> e enters e
-        ring[std::size_t(gn) & 3].push_back({gn, nb});
+        c.back = from.back + down[std::size_t(k)];  // the step nb -> e enters e
+        ring[std::size_t(gn) & 3].push_back({gn, nb, e.row + kDi[k]});
         ++pending;
       }
     }
@@ -177,22 +189,27 @@ std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
 namespace {
 
 // Every step x -> y between cells of two targets' trees closes a path
-// a -> x -> y -> b: f(a, b, cost) for each. Rows in order: the scan reads
-// rows r - 1..r + 1 only (the search itself jumps about the whole grid). A
-// cell is reached exactly when it has a label.
+// a -> x -> y -> b: f(a, b, cost) for each. Each pair of neighbouring cells
+// is read once, for both steps (four of the eight directions per cell).
+// Rows in order: the scan reads rows r..r + 1 only (the search itself
+// jumps about the whole grid). A cell is reached exactly when it has a
+// label.
 template <class Cells, class F>
-void forEachJoin(const Cells& cells, std::size_t height, std::size_t width, const std::ptrdiff_t* offset,
-                 const std::vector<double>& weight, F&& f) {
+void forEachJoin(const Cells& cells, std::size_t height, std::size_t width, const std::vector<double>& weight, F&& f) {
+  // Right, and the three below: (0, 1), (1, -1), (1, 0), (1, 1).
+  constexpr int kDown[4] = {4, 5, 6, 7};
   for (std::size_t r = 1; r + 1 < height; ++r)
     for (std::size_t col = 1; col + 1 < width; ++col) {
       const std::size_t y = r * width + col;
       const std::int32_t b = cells[y].label;
       if (b < 0) continue;
-      for (int k = 0; k < 8; ++k) {
-        const std::size_t x = std::size_t(std::ptrdiff_t(y) - offset[k]);  // x + offset[k] == y
+      for (int k : kDown) {
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) + std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width) + kDj[k]);
         const std::int32_t a = cells[x].label;
         if (a < 0 || a == b) continue;
-        f(a, b, cells[x].g + weight[r] * kLen[k] + cells[y].back);
+        const std::size_t rx = r + std::size_t(kDi[k]);
+        f(a, b, cells[x].g + weight[r] * kLen[k] + cells[y].back);   // x -> y enters y's row
+        f(b, a, cells[y].g + weight[rx] * kLen[k] + cells[x].back);  // y -> x enters x's row
       }
     }
 }
@@ -204,7 +221,7 @@ std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   pairs.assign(t * t, std::numeric_limits<double>::infinity());
   std::vector<FloodCell> cells;
   const std::size_t expanded = flood(cells);
-  forEachJoin(cells, state_.size() / width_, width_, offset_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+  forEachJoin(cells, state_.size() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
     double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
     if (c < slot) slot = c;
   });
@@ -218,7 +235,7 @@ std::size_t MultiTargetSearch::joinNeighbours(std::vector<Join>& joins) {
   // Per target, its joins so far: a target has a handful of neighbours, so
   // a linear scan finds the pair.
   std::vector<std::vector<Join>> from(groups_.size());
-  forEachJoin(cells, state_.size() / width_, width_, offset_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+  forEachJoin(cells, state_.size() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
     std::vector<Join>& list = from[std::size_t(a)];
     auto it = std::find_if(list.begin(), list.end(), [b](const Join& j) { return j.to == b; });
     if (it == list.end())

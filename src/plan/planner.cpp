@@ -311,7 +311,7 @@ Plan plan(const GridAssets& assets, const PlannerSettings& settings) {
       // the runs with them (route_polish.hpp). Its connections are reused.
       std::vector<ConnectingSegment> polished;
       const auto tp = Clock::now();
-      p.polish = polishRoute(g, p.grids.free, p.start, p.segments, p.borders, p.route, polished, settings.polish);
+      p.polish = polishRoute(g, p.grids.free, p.start, p.segments, p.borders, p.route, polished, settings.polish, known);
       settleBorderPasses(p.segments, p.areas.area_of, p.borders, p.route);
       p.sequence.clear();
       for (const RunRef& r : p.route)

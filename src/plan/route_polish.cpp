@@ -29,6 +29,11 @@ class Polisher {
       : g_(g), free_(free), astar_(g, free), start_(start), segments_(segments), passes_(passes), route_(route),
         flip_(route.size(), 0), settings_(settings) {}
 
+  // A* paths found before the polish: known, and exact.
+  void seed(const std::vector<ConnectingSegment>& searched) {
+    for (const ConnectingSegment& c : searched) known_.emplace(key(c.from, c.to), Path{c.cost, true, c.cells});
+  }
+
   RoutePolishReport run(std::vector<ConnectingSegment>& planned) {
     nearEnds();
     rebuild(0);
@@ -387,12 +392,13 @@ class Polisher {
 RoutePolishReport polishRoute(const GridGeometry& geometry, const std::vector<std::uint8_t>& free, CellIndex start,
                               std::vector<InspectionSegment>& segments, std::vector<BorderPass>& passes,
                               std::vector<RunRef>& route, std::vector<ConnectingSegment>& planned,
-                              const RoutePolishSettings& settings) {
+                              const RoutePolishSettings& settings, const std::vector<ConnectingSegment>& searched) {
   if (route.size() < 3) {
     planned.clear();
     return {};
   }
   Polisher polisher(geometry, free, start, segments, passes, route, settings);
+  polisher.seed(searched);
   return polisher.run(planned);
 }
 

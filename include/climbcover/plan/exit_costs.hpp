@@ -100,9 +100,8 @@ class MultiTargetSearch {
   // padded cell, the cost from its nearest target, the cost of that tree
   // path walked back, and the target (-1: not reached).
   struct FloodCell {
-    double g, back;
+    double g, back;  // g: -infinity for a blocked cell
     std::int32_t label;
-    std::int32_t open;  // 1: a free cell
   };
   std::size_t flood(std::vector<FloodCell>& cells);
   std::uint32_t padded(CellIndex c) const { return std::uint32_t((std::size_t(c.i) + 1) * width_ + std::size_t(c.j) + 1); }

@@ -64,7 +64,8 @@ struct OptimizedOrder {
   TourStatistics stats;
   // Connections the ordering already planned by A* between consecutive
   // segments of `sequence` (from, to, cells, cost; from_segment and
-  // to_segment unset): the planner reuses them instead of searching again.
+  // to_segment unset): the planner and the route polish reuse them instead
+  // of searching again.
   std::vector<ConnectingSegment> connections;
 };
 

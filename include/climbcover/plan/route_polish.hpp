@@ -60,10 +60,14 @@ struct RoutePolishReport {
 // Polishes `route` (from cell `start`) in place: flips InspectionSegment::reversed
 // and reverses BorderPass::cells of the runs it turns round. `planned`
 // receives the A* connections between consecutive runs of the result, for
-// the planner to reuse. `free` as ConnectionPlanner takes it.
+// the planner to reuse. `free` as ConnectionPlanner takes it. `searched`:
+// A* connections already drawn on the same grid (the optimised order's),
+// taken as known instead of searched again: the same search gives the same
+// path, so they change what the polish costs, not what it finds.
 RoutePolishReport polishRoute(const GridGeometry& geometry, const std::vector<std::uint8_t>& free, CellIndex start,
                               std::vector<InspectionSegment>& segments, std::vector<BorderPass>& passes,
                               std::vector<RunRef>& route, std::vector<ConnectingSegment>& planned,
-                              const RoutePolishSettings& settings = {});
+                              const RoutePolishSettings& settings = {},
+                              const std::vector<ConnectingSegment>& searched = {});
 
 }  // namespace climbcover
