@@ -111,32 +111,44 @@ class Polisher {
     near_to_.assign(cells.size(), {});
     std::vector<double> dist(cells.size(), kNoPath);
     std::vector<int> touched;
+    // The frontier, cheapest first, ties to the lower end: a total order,
+    // so the ends settled do not depend on how the heap keeps them.
     std::vector<std::pair<double, int>> heap;
+    heap.reserve(64);
+    touched.reserve(64);
+    std::vector<std::size_t> reached(cells.size(), 0);
     for (std::size_t src = 0; src < cells.size(); ++src) {
+      std::vector<Near>& mine = near_[src];
+      mine.reserve(settings_.near_ends);
       heap.assign(1, {0.0, int(src)});
       dist[src] = 0;
       touched.assign(1, int(src));
-      while (!heap.empty() && near_[src].size() < settings_.near_ends) {
+      while (!heap.empty() && mine.size() < settings_.near_ends) {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
         const auto [d0, at] = heap.back();
         heap.pop_back();
         if (d0 > dist[std::size_t(at)]) continue;
-        if (at != int(src)) near_[src].push_back({at, d0});
+        if (at != int(src)) mine.push_back({at, d0});
         for (std::size_t k = first[std::size_t(at)]; k < first[std::size_t(at) + 1]; ++k) {
           const MultiTargetSearch::Join& j = joins[k];
           const double d = d0 + j.cost;
-          if (d < dist[std::size_t(j.to)]) {
-            if (dist[std::size_t(j.to)] == kNoPath) touched.push_back(j.to);
-            dist[std::size_t(j.to)] = d;
+          double& dj = dist[std::size_t(j.to)];
+          if (d < dj) {
+            if (dj == kNoPath) touched.push_back(j.to);
+            dj = d;
             heap.push_back({d, j.to});
             std::push_heap(heap.begin(), heap.end(), std::greater<>());
           }
         }
       }
       for (int t : touched) dist[std::size_t(t)] = kNoPath;
-      for (const Near& n : near_[src]) near_to_[std::size_t(n.end)].push_back({int(src), n.cost});
-      std::sort(near_[src].begin(), near_[src].end(), [](const Near& a, const Near& b) { return a.end < b.end; });
+      for (const Near& n : mine) ++reached[std::size_t(n.end)];
+      std::sort(mine.begin(), mine.end(), [](const Near& a, const Near& b) { return a.end < b.end; });
     }
+    // Inverted: per end, the sources that reach it, in ascending order.
+    for (std::size_t e = 0; e < cells.size(); ++e) near_to_[e].reserve(reached[e]);
+    for (std::size_t src = 0; src < cells.size(); ++src)
+      for (const Near& n : near_[src]) near_to_[std::size_t(n.end)].push_back({int(src), n.cost});
     // Where each end is a run's exit (rebuild keeps it current; an end that
     // is two runs' exits keeps one, and every use checks it).
     exit_at_.assign(cells.size(), -1);
