@@ -335,7 +335,8 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
   if (r.segmentation.changed) src["segmentation"] = {{"appendages", r.segmentation.pieces.size()},
                                                      {r.from_mesh ? "triangles" : "points", r.segmentation.appendage_triangles},
                                                      {"tolerance", r.segmentation.tolerance}};
-  src["guard"] = {{"suspect_cells", r.guard.suspect_cells}, {"max_jump", r.guard.max_jump}};
+  src["guard"] = {{"suspect_cells", r.guard.suspect_cells}, {"max_jump", r.guard.max_jump},
+                  {"model_cells", r.guard.model_cells}, {"max_deviation", r.guard.max_deviation}};
   src["holes"] = {{"filled", u.report.holes_filled}, {"empty", u.report.holes_left_empty}};
   r.assets.source = src;
   return r;

@@ -154,8 +154,10 @@ TEST_P(OnePiece, SkinIsSmoothAndRootsAreObstacles) {
   const GridAssets& g = r.assets.grid;
   EXPECT_TRUE(r.guard.ok()) << r.guard.warning();
   EXPECT_LE(r.guard.max_jump, 1.0);
-  std::printf("%s: largest neighbour jump %.2f m, %zu pairs over 1 m, %zu appendages\n", name.c_str(),
-              r.guard.max_jump, r.guard.jump_pairs, r.segmentation.pieces.size());
+  EXPECT_EQ(r.guard.model_cells, 0u);
+  std::printf("%s: largest neighbour jump %.2f m, %zu pairs over 1 m, largest deviation from the skin model %.2f m, "
+              "%zu appendages\n", name.c_str(), r.guard.max_jump, r.guard.jump_pairs, r.guard.max_deviation,
+              r.segmentation.pieces.size());
   // Wing roots on both sides (below the horizontal or at it), the fin on top.
   std::size_t wing_left = 0, wing_right = 0, fin = 0;
   for (std::size_t c = 0; c < g.geometry.cells(); ++c) {
