@@ -16,7 +16,7 @@
 #include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/expected_coverage.hpp"
-#include "climbcover/export/gltf_scene.hpp"
+#include "climbcover/export/gltf_plugin.hpp"
 #include "climbcover/export/scene_builder.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/plan/planner.hpp"
@@ -123,7 +123,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
     in.unscanned = io::readUnscannedPatches(skin.json, (dir / "plan" / io::kCoverageJsonFile).string(),
                                             prepared.assets.grid.geometry);
     io::writeFileAtomic(dir / "plan" / io::kPlanGlbFile,
-                        io::gltfBinary(io::buildScene(prepared.assets.grid, plans[3], in),
+                        io::gltf_plugin::gltfBinary(io::buildScene(prepared.assets.grid, plans[3], in),
                                        std::string("climbcover ") + CLIMBCOVER_VERSION));
   }
   writeFigures(dir / "render", rendered);

@@ -11,7 +11,7 @@
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/coverage_json.hpp"
-#include "climbcover/export/gltf_scene.hpp"
+#include "climbcover/export/gltf_plugin.hpp"
 #include "climbcover/export/plan_folder.hpp"
 #include "climbcover/export/ros_bag.hpp"
 #include "climbcover/export/scene_builder.hpp"
@@ -73,7 +73,7 @@ void runExport(const ExportOptions& o, const Output& out) {
   const io::Scene scene = io::buildScene(plan.assets, plan.plan, sceneInputs(plan, out));
 
   if (!o.gltf.empty()) {
-    io::writeFileAtomic(o.gltf, io::gltfBinary(scene, std::string("climbcover ") + CLIMBCOVER_VERSION));
+    io::writeFileAtomic(o.gltf, io::gltf_plugin::gltfBinary(scene, std::string("climbcover ") + CLIMBCOVER_VERSION));
     std::cout << o.gltf << "\n";
   }
   if (!o.ros.empty()) {

@@ -11,14 +11,23 @@ add_library(climbcover_export STATIC
   poses_csv.cpp
   expected_coverage.cpp
   scene_builder.cpp
-  gltf_scene.cpp
+  gltf_forward.cpp
   ros_bag.cpp
   coverage_json.cpp
 )
-find_package(TinyGLTF REQUIRED)
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc climbcover_image_codec TinyGLTF::TinyGLTF)
+  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc climbcover_image_codec)
+
+# glTF (tinygltf): gltf_scene.cpp is a library of its own, linked by the
+# tests and by the plugin climbcover-gltf.so (gltf_plugin.hpp), which the
+# binary loads for `export --gltf` and `demo` only.
+find_package(TinyGLTF REQUIRED)
+add_library(climbcover_export_gltf STATIC gltf_scene.cpp)
+target_link_libraries(climbcover_export_gltf PUBLIC climbcover_core PRIVATE TinyGLTF::TinyGLTF)
+set_target_properties(climbcover_export_gltf PROPERTIES POSITION_INDEPENDENT_CODE ON)
+climbcover_plugin(climbcover-gltf SOURCES gltf_plugin.cpp LIBS climbcover_export_gltf)
+add_dependencies(climbcover_export climbcover-gltf)
 
 # The ROS bag writer, a plugin (io/plugin.hpp) loaded by `export --ros` only:
 # librosbag maps 15 shared libraries more than the binary (Python,

@@ -14,7 +14,7 @@ target_include_directories(test_export PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan)
 # module is exercised through the command line below).
 climbcover_test(test_export_scene
   SOURCES scene_builder_test.cpp gltf_scene_test.cpp coverage_json_test.cpp
-  LIBS climbcover_export climbcover_track assimp::assimp nlohmann_json::nlohmann_json)
+  LIBS climbcover_export climbcover_export_gltf climbcover_track assimp::assimp nlohmann_json::nlohmann_json)
 target_include_directories(test_export_scene PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan)
 
 # `climbcover export` run as a user would, checked by python3-rosbag and f3d.
