@@ -20,7 +20,7 @@ add_executable(climbcover
 )
 target_link_libraries(climbcover PRIVATE climbcover_cli_io climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
 target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
-target_link_libraries(climbcover PRIVATE climbcover_coverage climbcover_mesh)
+target_link_libraries(climbcover PRIVATE climbcover_coverage climbcover_mesh_lazy)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # One translation unit for the commands: each included CLI11 (header-only in
 # Debian's 2.1), whose inline code and global validators cost 8 s of CPU per

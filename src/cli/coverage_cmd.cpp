@@ -20,7 +20,7 @@
 #include "climbcover/coverage/sweep.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
-#include "climbcover/mesh/mesh_import.hpp"
+#include "climbcover/mesh/mesh_plugin.hpp"
 #include "climbcover/render/coverage_figure.hpp"
 #include "climbcover/render/png.hpp"
 #include "climbcover/render/track_csv.hpp"
@@ -178,7 +178,7 @@ CoverageOutcome measureCoverage(const io::PlanFolder& f, const CoverageOptions& 
     // recorded rules file, keep the built-in ones.
     const Rules rules =
         !rules_name.empty() && rules_name != "built-in" && fs::exists(rules_name, ec) ? Rules::load(rules_name) : Rules::builtin();
-    const LabelledMesh mesh = importMesh(mesh_file, rules);
+    const LabelledMesh mesh = mesh_plugin::importMesh(mesh_file, rules);
     skin::MeshSkinStats stats;
     r.skin = skin::skinFromMesh(mesh, f.assets, {sampling, o.radius_tol}, &stats);
     rep.skin_source = "mesh";

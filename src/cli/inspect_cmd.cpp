@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "climbcover/core/error.hpp"
-#include "climbcover/mesh/mesh_import.hpp"
+#include "climbcover/mesh/mesh_plugin.hpp"
 #include "climbcover/prepare/prepare.hpp"
 #include "commands.hpp"
 
@@ -68,7 +68,7 @@ void runInspect(const InspectOptions& o) {
   ImportSettings s;
   s.max_triangles = o.max_triangles;
   ImportStats st;
-  const LabelledMesh mesh = importMesh(o.mesh, rules, s, &st);
+  const LabelledMesh mesh = mesh_plugin::importMesh(o.mesh, rules, s, &st);
   std::cout << o.mesh << ": " << mesh.parts.size() << " parts, rules from " << rules.source() << "\n";
   std::printf("%-36s %-20s %9s  %-44s %-16s %s\n", "part", "material", "triangles", "bounding box min / max (m)",
               "label", "decided by");

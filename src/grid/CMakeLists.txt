@@ -24,5 +24,9 @@ endif()
 
 # The exact surface mode (ray casting with a CGAL AABB tree) is the grid
 # stage's only CGAL translation unit; it reads the mesh stage's LabelledMesh.
-target_sources(climbcover_grid PRIVATE surface_exact.cpp)
-target_link_libraries(climbcover_grid PUBLIC climbcover_mesh PRIVATE CGAL::CGAL)
+# It is a library of its own, linked by the mesh plugin (mesh_plugin.hpp):
+# the climbcover binary calls it through mesh_plugin::castCellRays and so
+# maps neither CGAL's GMP nor the mesh stage's libraries.
+add_library(climbcover_grid_exact STATIC surface_exact.cpp)
+target_link_libraries(climbcover_grid_exact PUBLIC climbcover_grid climbcover_mesh PRIVATE CGAL::CGAL)
+set_target_properties(climbcover_grid climbcover_grid_exact PROPERTIES POSITION_INDEPENDENT_CODE ON)

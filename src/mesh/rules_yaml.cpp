@@ -1,5 +1,6 @@
-#include "climbcover/mesh/rules.hpp"
-
+// The members of Rules that need yaml-cpp and RE2 (rule.hpp): built into the
+// mesh plugin and the tests, never into the climbcover binary, which reaches
+// them through rulesBackend() (mesh/mesh_plugin.hpp).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -9,24 +10,9 @@
 #include <re2/re2.h>
 
 #include "climbcover/core/error.hpp"
-#include "climbcover/io/atomic_dir.hpp"
+#include "rule.hpp"
 
 namespace climbcover {
-
-struct Rules::Rule {
-  std::string pattern;
-  // Shared: RE2 objects cannot be copied, and a compiled one is immutable.
-  std::shared_ptr<const re2::RE2> re;
-  RuleDecision decision;
-};
-
-std::size_t Rules::size() const { return rules_.size(); }
-Rules::Rules() = default;
-Rules::~Rules() = default;
-Rules::Rules(const Rules&) = default;
-Rules& Rules::operator=(const Rules&) = default;
-Rules::Rules(Rules&&) noexcept = default;
-Rules& Rules::operator=(Rules&&) noexcept = default;
 
 namespace {
 
@@ -91,7 +77,7 @@ RuleDecision labelDecision(const LabelTable& t, const std::string& name, const Y
 
 }  // namespace
 
-Rules Rules::parse(const std::string& text, const std::string& source) {
+Rules RulesYaml::parse(const std::string& text, const std::string& source) {
   Rules r;
   r.source_ = source;
   YAML::Node root;
@@ -140,7 +126,7 @@ Rules Rules::parse(const std::string& text, const std::string& source) {
     for (const auto& n : parts) {
       ++index;
       if (!n.IsMap()) throw InputError(where(source, n), "each part rule must be a map {match, label} or {match, drop}");
-      Rule rule;
+      Rules::Rule rule;
       rule.pattern = parseString(n, "match", source);
       const std::string desc = "rule " + std::to_string(index) + " \"" + rule.pattern + "\"";
       rule.re = compile(rule.pattern);
@@ -163,37 +149,11 @@ Rules Rules::parse(const std::string& text, const std::string& source) {
   return r;
 }
 
-Rules Rules::load(const std::filesystem::path& file) { return parse(io::readFile(file), file.string()); }
-
-Rules Rules::builtin() {
-  // Order matters: specific names before the generic ones they contain
-  // (winglet before wing, door before fuselage).
-  return parse(R"(parts:
-  - {match: "gear|light|antenna|probe|pitot|wheel|tyre|tire", drop: true}
-  - {match: "door|hatch|panel_access", label: hatch}
-  - {match: "window", label: window}
-  - {match: "radome|nose", label: nose}
-  - {match: "fuse|body|fairing|tail_cone|tailcone", label: fuselage}
-  - {match: "winglet|sharklet", label: winglet}
-  - {match: "wing|flap|aileron|slat|spoiler", label: wing}
-  - {match: "engine|pylon|nacelle|fan|cowl", label: engine}
-  - {match: "stabili[sz]er|fin|rudder|elevator|tail", label: rear_stabilizer}
-default: drop
-)",
-               "built-in rules");
-}
-
-Rules Rules::keepingUnnamed(LabelId label) const {
-  Rules r = *this;
-  if (r.default_.drop) r.default_ = RuleDecision{false, label, "default (kept to segment)"};  // segment_mesh.cpp
-  return r;
-}
-
-RuleDecision Rules::classify(const std::string& part, const std::string& material) const {
-  for (const Rule& r : rules_)
+RuleDecision RulesYaml::classify(const Rules& rules, const std::string& part, const std::string& material) {
+  for (const Rules::Rule& r : rules.rules_)
     if (re2::RE2::PartialMatch(part, *r.re) || (!material.empty() && re2::RE2::PartialMatch(material, *r.re)))
       return r.decision;
-  return default_;
+  return rules.default_;
 }
 
 }  // namespace climbcover

@@ -9,9 +9,7 @@
 #include "climbcover/cloud/cloud_plugin.hpp"
 #include "climbcover/cloud/normals.hpp"
 #include "climbcover/core/error.hpp"
-#include "climbcover/grid/surface_exact.hpp"
-#include "climbcover/mesh/densify.hpp"
-#include "climbcover/mesh/mesh_import.hpp"
+#include "climbcover/mesh/mesh_plugin.hpp"
 #include "climbcover/mesh/rules.hpp"
 #include "climbcover/segment/grid_clusters.hpp"
 #include "climbcover/segment/segment_cloud.hpp"
@@ -123,7 +121,7 @@ bool segment(DenseMesh& d, const PrepareSettings& s, double h, const fs::path& i
   LabelledCloud finer;
   if (h > fine * 1.001) {
     try {
-      finer = densify(d.mesh, fine, s.max_points);
+      finer = mesh_plugin::densify(d.mesh, fine, s.max_points);
     } catch (const InputError&) {
       finer = {};
     }
@@ -200,7 +198,7 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
     ImportSettings is;
     is.max_triangles = s.max_triangles;
     ImportStats st;
-    d.mesh = importMesh(input, rules, is, &st);
+    d.mesh = mesh_plugin::importMesh(input, rules, is, &st);
     d.triangles_read = st.triangles_read;
     checkScale(st.max_abs_coordinate, input);
     if (d.mesh.faces.empty()) {
@@ -221,7 +219,7 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
     {
       Timer t(timings, pass == 0 ? "densify" : "densify (finer)");
       say(progress, "densify: splitting edges longer than " + std::to_string(h) + " m");
-      d.cloud = densify(d.mesh, h, s.max_points);
+      d.cloud = mesh_plugin::densify(d.mesh, h, s.max_points);
     }
     {
       Timer t(timings, "frame");
@@ -231,7 +229,7 @@ DenseMesh importAndDensify(const fs::path& input, const PrepareSettings& s, cons
       // Appendages are no longer fuselage: the body, its frame and rho_max change.
       {
         Timer t(timings, "densify (segmented)");
-        d.cloud = densify(d.mesh, h, s.max_points);
+        d.cloud = mesh_plugin::densify(d.mesh, h, s.max_points);
       }
       Timer t(timings, "frame");
       d.frame = namingInput(input, [&] { return chooseFrame(d.cloud, d.labels, s.frame); });
@@ -303,7 +301,7 @@ PrepareResult prepare(const fs::path& input, const PrepareSettings& s, const Pro
       const auto range = namingInput(input, [&] { return axialRange(s.unfold, body); });
       const GridGeometry g = makeGeometry(s.unfold, range[0], range[1]);
       const double tol = attachTolerance(s.unfold, g, body.rho_max);
-      const PackedSamples hits = castCellRays(dense.mesh, frame, g);
+      const PackedSamples hits = mesh_plugin::castCellRays(dense.mesh, frame, g);
       u = unfoldSamples(hits, frame, g, labels, s.unfold, tol);
       u.report.points_total = r.cloud.size();
     }

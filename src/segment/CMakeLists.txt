@@ -9,4 +9,4 @@ add_library(climbcover_segment STATIC
   grid_clusters.cpp
   radius_guard.cpp
 )
-target_link_libraries(climbcover_segment PUBLIC climbcover_core climbcover_mesh Eigen3::Eigen)
+target_link_libraries(climbcover_segment PUBLIC climbcover_core Eigen3::Eigen)

@@ -2,6 +2,9 @@
 // cloud (cloud/cloud_plugin.hpp), and no command maps OpenCV's imgcodecs
 // (with GDAL and 130 more libraries; io/image_codec.hpp). Checked on the
 // real binary: CLIMBCOVER_MAPS_OUT makes it copy /proc/self/maps on exit.
+// Issue 15 again: assimp, yaml-cpp/RE2 and CGAL's GMP only for the commands
+// that read a mesh or a rules file (mesh/mesh_plugin.hpp), tinygltf only for
+// those that write a glTF (export/gltf_plugin.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -58,6 +61,10 @@ TEST_F(LazyLoad, CloudCommandsMapPclThroughThePlugin) {
   EXPECT_TRUE(maps(*prepare_maps_, "climbcover-cloud.so"));
   EXPECT_TRUE(maps(*prepare_maps_, "libpcl_io"));
   EXPECT_TRUE(maps(*prepare_maps_, "libvtk"));
+  EXPECT_TRUE(maps(*prepare_maps_, "climbcover-mesh.so"));
+  EXPECT_TRUE(maps(*prepare_maps_, "libassimp"));
+  EXPECT_TRUE(maps(*prepare_maps_, "libyaml-cpp"));
+  EXPECT_TRUE(maps(*prepare_maps_, "libre2"));
   const std::string densify = mapsOf("densify " + kData + "aircraft.obj --rules " + kData + "rules.yaml -o " +
                                      (dir() / "cloud.pcd").string());
   EXPECT_TRUE(maps(densify, "libpcl_io"));
@@ -85,6 +92,42 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
   }
 }
 
+const char* const kMeshLibs[] = {"climbcover-mesh.so", "libassimp", "libdraco", "libminizip",
+                                 "libyaml-cpp",        "libre2",    "libgmp"};
+const char* const kGltfLibs[] = {"climbcover-gltf.so", "libtinygltf", "libstb"};
+
+TEST_F(LazyLoad, CommandsThatReadNoMeshMapNeitherAssimpNorYamlNorGmpNorTinygltf) {
+  const std::string plan = (dir() / "plan-start").string();
+  const std::string commands[] = {
+      "--version",
+      "info " + assets(),
+      "plan -q --delta-j 1 " + assets() + " -o " + plan,
+      "labels export " + assets() + " -o " + (dir() / "labels-start.png").string(),
+      "track -q " + plan,
+  };
+  for (const std::string& c : commands) {
+    const std::string m = mapsOf(c);
+    ASSERT_TRUE(maps(m, "libc.so")) << c;
+    for (const char* lib : kMeshLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
+    for (const char* lib : kGltfLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
+  }
+}
+
+TEST_F(LazyLoad, MeshAndGltfCommandsMapTheirPlugins) {
+  // The oracles that the check above can fail: inspect reads a mesh and a
+  // rules file, export --gltf writes a glTF.
+  const std::string inspect = mapsOf("inspect " + kData + "aircraft.obj --rules " + kData + "rules.yaml");
+  for (const char* lib : {"climbcover-mesh.so", "libassimp", "libyaml-cpp", "libre2"})
+    EXPECT_TRUE(maps(inspect, lib)) << "inspect does not map " << lib;
+  for (const char* lib : kGltfLibs) EXPECT_FALSE(maps(inspect, lib)) << "inspect maps " << lib;
+  const std::string plan = (dir() / "plan-gltf").string();
+  ASSERT_EQ(climbcover::test::run("plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
+  const std::string gltf = mapsOf("export " + plan + " --gltf " + (dir() / "p.glb").string());
+  EXPECT_TRUE(maps(gltf, "climbcover-gltf.so"));
+  EXPECT_TRUE(maps(gltf, "libtinygltf"));
+  for (const char* lib : kMeshLibs) EXPECT_FALSE(maps(gltf, lib)) << "export --gltf maps " << lib;
+}
+
 // Issue 16: librosbag (and the Python it links) only for `export --ros`.
 TEST_F(LazyLoad, ExportRosMapsRosbagThroughThePlugin) {
   const std::string plan = (dir() / "plan-ros").string();
@@ -98,8 +141,12 @@ TEST_F(LazyLoad, ExportRosMapsRosbagThroughThePlugin) {
 TEST_F(LazyLoad, MissingPluginIsOneLineExitOne) {
   const fs::path empty = dir() / "no-plugins";
   fs::create_directories(empty);
-  // Reading the cloud prepare wrote: the first thing this command does.
-  const ShellResult r = climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " +
+  // Reading the cloud prepare wrote: the first thing this command does
+  // after reading the rules, which needs the mesh plugin (alone here).
+  const fs::path only_mesh = dir() / "only-mesh-plugin";
+  fs::create_directories(only_mesh);
+  fs::create_symlink(fs::path(CLIMBCOVER_EXE).parent_path() / "climbcover-mesh.so", only_mesh / "climbcover-mesh.so");
+  const ShellResult r = climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + only_mesh.string() + " " +
                                               CLIMBCOVER_EXE + " prepare -q " + assets() + "/cloud.pcd --rules " +
                                               kData + "rules.yaml -o " + (dir() / "c2").string());
   EXPECT_EQ(r.status, 1) << r.err;
@@ -112,6 +159,24 @@ TEST_F(LazyLoad, MissingPluginIsOneLineExitOne) {
                                   CLIMBCOVER_EXE + " info " + assets())
                 .status,
             0);
+}
+
+TEST_F(LazyLoad, MissingMeshOrGltfPluginIsOneLineExitOne) {
+  const fs::path empty = dir() / "no-plugins";
+  fs::create_directories(empty);
+  const std::string env = "--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " + CLIMBCOVER_EXE;
+  const ShellResult r = climbcover::test::run(env + " inspect " + kData + "aircraft.obj");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(climbcover::test::lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("climbcover-mesh.so"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  const std::string plan = (dir() / "plan-np").string();
+  ASSERT_EQ(climbcover::test::run(env + " plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
+  const ShellResult g = climbcover::test::run(env + " export " + plan + " --gltf " + (dir() / "np.glb").string());
+  EXPECT_EQ(g.status, 1) << g.err;
+  EXPECT_EQ(climbcover::test::lines(g.err), 1u) << g.err;
+  EXPECT_NE(g.err.find("climbcover-gltf.so"), std::string::npos) << g.err;
+  EXPECT_FALSE(fs::exists(dir() / "np.glb"));
 }
 
 }  // namespace

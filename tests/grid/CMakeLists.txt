@@ -10,4 +10,4 @@ climbcover_test(test_grid
     holes_test.cpp
     unfold_test.cpp
     surface_exact_test.cpp
-  LIBS climbcover_grid)
+  LIBS climbcover_grid climbcover_grid_exact)

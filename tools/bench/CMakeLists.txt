@@ -10,7 +10,7 @@ add_executable(bench_plan bench_plan.cpp synthetic_grid.cpp)
 target_link_libraries(bench_plan PRIVATE climbcover_plan climbcover_io opencv_core opencv_imgproc benchmark::benchmark)
 
 add_executable(bench_prepare bench_prepare.cpp)
-target_link_libraries(bench_prepare PRIVATE climbcover_prepare climbcover_cloud benchmark::benchmark)  # the PCL stages, timed directly
+target_link_libraries(bench_prepare PRIVATE climbcover_prepare climbcover_cloud climbcover_mesh benchmark::benchmark)  # the PCL and mesh stages, timed directly
 
 # Draws docs/img/performance.png (log-log time against cells) from a CSV.
 add_executable(bench_plot bench_plot.cpp)

@@ -56,6 +56,11 @@ class Rules {
   Rules& operator=(Rules&&) noexcept;
 
  private:
+  // Rule (src/mesh/rule.hpp) holds a compiled RE2. parse and classify, the
+  // members that need yaml-cpp or RE2, are RulesYaml's (rules_yaml.cpp) and
+  // reach the binary through the mesh plugin (mesh/mesh_plugin.hpp); the
+  // rest of the class is plain data, compiled everywhere.
+  friend struct RulesYaml;
   struct Rule;
   std::vector<Rule> rules_;
   LabelTable labels_ = LabelTable::paper();
