@@ -29,3 +29,5 @@ set_target_properties(climbcover_mesh_lazy climbcover_mesh PROPERTIES POSITION_I
 
 # castCellRays (grid/surface_exact.cpp, CGAL) rides in the same plugin.
 climbcover_plugin(climbcover-mesh SOURCES mesh_plugin.cpp LIBS climbcover_mesh climbcover_grid_exact)
+# Each rulesBackend() alone in its object, in unity builds too (mesh_plugin.hpp).
+set_source_files_properties(rules_direct.cpp rules_forward.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
