@@ -14,4 +14,4 @@ add_dependencies(test_cli_bad_input climbcover)
 # Issue 15: which shared libraries each command maps (the cloud plugin).
 climbcover_test(test_cli_lazy_load SOURCES lazy_load_test.cpp LIBS)
 target_compile_definitions(test_cli_lazy_load PRIVATE CLIMBCOVER_EXE="$<TARGET_FILE:climbcover>")
-add_dependencies(test_cli_lazy_load climbcover climbcover-cloud climbcover-rosbag climbcover-mesh climbcover-gltf)
+add_dependencies(test_cli_lazy_load climbcover climbcover-cloud climbcover-rosbag climbcover-mesh climbcover-gltf climbcover-tiff)

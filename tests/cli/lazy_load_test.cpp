@@ -65,6 +65,8 @@ TEST_F(LazyLoad, CloudCommandsMapPclThroughThePlugin) {
   EXPECT_TRUE(maps(*prepare_maps_, "libassimp"));
   EXPECT_TRUE(maps(*prepare_maps_, "libyaml-cpp"));
   EXPECT_TRUE(maps(*prepare_maps_, "libre2"));
+  EXPECT_TRUE(maps(*prepare_maps_, "climbcover-tiff.so"));  // it writes normals.tiff and radius.tiff
+  EXPECT_TRUE(maps(*prepare_maps_, "libtiff"));
   const std::string densify = mapsOf("densify " + kData + "aircraft.obj --rules " + kData + "rules.yaml -o " +
                                      (dir() / "cloud.pcd").string());
   EXPECT_TRUE(maps(densify, "libpcl_io"));
@@ -95,8 +97,10 @@ TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
 const char* const kMeshLibs[] = {"climbcover-mesh.so", "libassimp", "libdraco", "libminizip",
                                  "libyaml-cpp",        "libre2",    "libgmp"};
 const char* const kGltfLibs[] = {"climbcover-gltf.so", "libtinygltf", "libstb"};
+// libtiff and what it maps: the assets' TIFFs are read without it (io/tiff_codec.hpp).
+const char* const kTiffLibs[] = {"climbcover-tiff.so", "libtiff", "libwebp", "libzstd", "libLerc", "libjbig", "libjpeg"};
 
-TEST_F(LazyLoad, CommandsThatReadNoMeshMapNeitherAssimpNorYamlNorGmpNorTinygltf) {
+TEST_F(LazyLoad, CommandsThatReadNoMeshMapNeitherAssimpNorYamlNorGmpNorTinygltfNorLibtiff) {
   const std::string plan = (dir() / "plan-start").string();
   const std::string commands[] = {
       "--version",
@@ -110,6 +114,7 @@ TEST_F(LazyLoad, CommandsThatReadNoMeshMapNeitherAssimpNorYamlNorGmpNorTinygltf)
     ASSERT_TRUE(maps(m, "libc.so")) << c;
     for (const char* lib : kMeshLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
     for (const char* lib : kGltfLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
+    for (const char* lib : kTiffLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
   }
 }
 

@@ -1,0 +1,39 @@
+// Float TIFF, the assets' normals.tiff and radius.tiff (layers_io.cpp).
+// libtiff and the eight compression libraries it maps (webp, zstd, lzma,
+// Lerc, jbig, jpeg, deflate) live in the plugin climbcover-tiff.so: writing
+// a TIFF (prepare) and reading any TIFF but the plain ones climbcover and
+// OpenCV write load it. Reading those plain ones, what plan, info and every
+// other command of the assets do, is decodeBaseline's: a reader of
+// uncompressed, little-endian, one-directory float strips, which says no
+// (false) to anything else so that libtiff reads it as before, with the
+// same result and the same errors.
+#pragma once
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace climbcover::io::tiff {
+
+// The TIFF's image when it is in the subset above (32-bit float, 1 or 3
+// samples, contiguous, no compression, strips, only the tags of
+// encodeLibtiff), exactly as decodeLibtiff returns it; false otherwise.
+bool decodeBaseline(const std::string& bytes, cv::Mat& image);
+
+// The contracts of io::encodeFloatTiff and decodeFloatTiff
+// (image_codec.hpp), with libtiff (tiff_libtiff.cpp; in the plugin, and in
+// the tests that link climbcover_tiff).
+std::string encodeLibtiff(const cv::Mat& image);
+cv::Mat decodeLibtiff(const std::string& bytes);
+
+inline constexpr const char* kPluginFile = "climbcover-tiff.so";
+inline constexpr const char* kPluginEntry = "climbcover_tiff_plugin";
+
+struct PluginTable {
+  static constexpr std::uint32_t kAbi = 1;
+  std::uint32_t abi;
+  std::string (*encode)(const cv::Mat&);
+  cv::Mat (*decode)(const std::string&);
+};
+
+}  // namespace climbcover::io::tiff
