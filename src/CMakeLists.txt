@@ -14,7 +14,14 @@ function(climbcover_plugin name)
   cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
   add_library(${name} MODULE ${P_SOURCES})
   target_link_libraries(${name} PRIVATE ${P_LIBS})
-  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed -Wl,--no-undefined)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed)
+  # --no-undefined: a missing library fails the build, not the first dlopen.
+  # Not under clang's sanitizers (the fuzz build, which builds the TIFF
+  # plugin for the image codec): clang leaves the ASan runtime out of shared
+  # objects, its symbols resolve at dlopen from the instrumented executable.
+  if(NOT CLIMBCOVER_FUZZ)
+    target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  endif()
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
                                            CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endfunction()
