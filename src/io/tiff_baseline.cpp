@@ -102,11 +102,7 @@ bool decodeBaseline(const std::string& bytes, cv::Mat& image) {
     for (std::uint32_t r = 0; r < rows; ++r)
       std::memcpy(image.ptr<float>(int(s * rps + r)), bytes.data() + off + r * row_bytes, row_bytes);
   }
-  if (spp == 3)
-    for (int y = 0; y < image.rows; ++y) {
-      float* p = image.ptr<float>(y);
-      for (int x = 0; x < image.cols; ++x) std::swap(p[3 * x], p[3 * x + 2]);  // RGB file -> BGR Mat, as OpenCV
-    }
+  if (spp == 3) swapRedBlue(image);
   return true;
 }
 

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace climbcover::io::tiff {
 
@@ -25,6 +26,15 @@ bool decodeBaseline(const std::string& bytes, cv::Mat& image);
 // the tests that link climbcover_tiff).
 std::string encodeLibtiff(const cv::Mat& image);
 cv::Mat decodeLibtiff(const std::string& bytes);
+
+// A 3-sample TIFF holds RGB; the Mat is BGR, as OpenCV's: both decoders
+// swap the first and third samples of every pixel in place.
+inline void swapRedBlue(cv::Mat& image) {
+  for (int y = 0; y < image.rows; ++y) {
+    float* p = image.ptr<float>(y);
+    for (int x = 0; x < image.cols; ++x) std::swap(p[3 * x], p[3 * x + 2]);
+  }
+}
 
 inline constexpr const char* kPluginFile = "climbcover-tiff.so";
 inline constexpr const char* kPluginEntry = "climbcover_tiff_plugin";

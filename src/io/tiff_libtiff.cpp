@@ -170,11 +170,7 @@ cv::Mat decodeLibtiff(const std::string& bytes) {
   }
   TIFFClose(tif);
   if (!ok) tiffFail("TIFF decoding failed");
-  if (spp == 3)
-    for (int y = 0; y < m.rows; ++y) {
-      float* p = m.ptr<float>(y);
-      for (int x = 0; x < m.cols; ++x) std::swap(p[3 * x], p[3 * x + 2]);  // RGB file -> BGR Mat, as OpenCV
-    }
+  if (spp == 3) swapRedBlue(m);
   return m;
 }
 
