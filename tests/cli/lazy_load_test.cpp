@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "../support/cli_shell.hpp"
 
@@ -49,6 +50,20 @@ class LazyLoad : public ::testing::Test {
     fs::remove_all(dir(), ec);
   }
   static std::string* prepare_maps_;
+
+  // The commands that read neither a mesh, nor a rules file, nor a cloud:
+  // what a user runs most, planning again from prepared assets. `tag`
+  // keeps each test's outputs apart.
+  static std::vector<std::string> assetCommands(const std::string& tag) {
+    const std::string plan = (dir() / ("plan" + tag)).string();
+    return {
+        "--version",
+        "info " + assets(),
+        "plan -q --delta-j 1 " + assets() + " -o " + plan,
+        "labels export " + assets() + " -o " + (dir() / ("labels" + tag + ".png")).string(),
+        "track -q " + plan,
+    };
+  }
 };
 std::string* LazyLoad::prepare_maps_ = nullptr;
 
@@ -74,16 +89,10 @@ TEST_F(LazyLoad, CloudCommandsMapPclThroughThePlugin) {
 
 TEST_F(LazyLoad, OtherCommandsMapNeitherPclNorVtkNorImgcodecs) {
   const std::string plan = (dir() / "plan").string();
-  const std::string commands[] = {
-      "--version",
-      "info " + assets(),
-      "plan -q --delta-j 1 " + assets() + " -o " + plan,
-      "labels export " + assets() + " -o " + (dir() / "labels.png").string(),
-      "track -q " + plan,
-      "labels import " + assets() + " " + (dir() / "labels.png").string(),
-      "inspect " + kData + "aircraft.obj --rules " + kData + "rules.yaml",
-      "export " + plan + " --gltf " + (dir() / "plan.glb").string(),
-  };
+  std::vector<std::string> commands = assetCommands("");
+  commands.push_back("labels import " + assets() + " " + (dir() / "labels.png").string());
+  commands.push_back("inspect " + kData + "aircraft.obj --rules " + kData + "rules.yaml");
+  commands.push_back("export " + plan + " --gltf " + (dir() / "plan.glb").string());
   for (const std::string& c : commands) {
     const std::string m = mapsOf(c);
     ASSERT_FALSE(m.empty()) << c;
@@ -101,15 +110,7 @@ const char* const kGltfLibs[] = {"climbcover-gltf.so", "libtinygltf", "libstb"};
 const char* const kTiffLibs[] = {"climbcover-tiff.so", "libtiff", "libwebp", "libzstd", "libLerc", "libjbig", "libjpeg"};
 
 TEST_F(LazyLoad, CommandsThatReadNoMeshMapNeitherAssimpNorYamlNorGmpNorTinygltfNorLibtiff) {
-  const std::string plan = (dir() / "plan-start").string();
-  const std::string commands[] = {
-      "--version",
-      "info " + assets(),
-      "plan -q --delta-j 1 " + assets() + " -o " + plan,
-      "labels export " + assets() + " -o " + (dir() / "labels-start.png").string(),
-      "track -q " + plan,
-  };
-  for (const std::string& c : commands) {
+  for (const std::string& c : assetCommands("-start")) {
     const std::string m = mapsOf(c);
     ASSERT_TRUE(maps(m, "libc.so")) << c;
     for (const char* lib : kMeshLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
