@@ -91,7 +91,7 @@ std::vector<UnscannedPatch> unscannedPatches(const SkinSamples& skin, const std:
           const std::uint32_t s = first[c] + std::uint32_t(a * l.n_axial + b);
           if (!open[s]) continue;
           // Forward half of the 8 neighbours (the rest join from the other side).
-          for (const auto [da, db] : {std::pair{1, -1}, {1, 0}, {1, 1}, {0, 1}}) {
+          for (const auto& [da, db] : {std::pair{1, -1}, {1, 0}, {1, 1}, {0, 1}}) {
             double u = (a + 0.5 + da) / l.n_theta, v = (b + 0.5 + db) / l.n_axial;
             int ni = i, nj = j;
             if (u >= 1) ++ni, u -= 1;

@@ -69,13 +69,18 @@ TEST(SegmentMesh, AutoCutsAnUnnamedBodyIntoSkinWingAndFin) {
   for (std::size_t c = 0; c < g.geometry.cells(); ++c) {
     const CellIndex ij = g.geometry.cell(c);
     const double th = g.geometry.theta(ij.i);
-    if (g.label[c] == label::kWing) EXPECT_LT(std::abs(std::sin(th)), 0.5) << th;
-    if (g.label[c] == label::kRearStabilizer) EXPECT_GT(std::sin(th), 0.8) << th;
+    if (g.label[c] == label::kWing) {
+      EXPECT_LT(std::abs(std::sin(th)), 0.5) << th;
+    }
+    if (g.label[c] == label::kRearStabilizer) {
+      EXPECT_GT(std::sin(th), 0.8) << th;
+    }
   }
   // Skin R is the barrel's radius everywhere it is traversable (no wing in R).
   for (std::size_t c = 0; c < g.geometry.cells(); ++c)
-    if (g.labels.traversable(g.label[c]) && g.geometry.axial(g.geometry.cell(c).j) > g.geometry.z_min + 3.5)
+    if (g.labels.traversable(g.label[c]) && g.geometry.axial(g.geometry.cell(c).j) > g.geometry.z_min + 3.5) {
       EXPECT_NEAR(g.radius[c], 2.0, 0.05);
+    }
 }
 
 TEST(SegmentMesh, RulesModeDropsTheUnnamedBodyAndKeepsANamedOneWhole) {

@@ -68,7 +68,7 @@ TEST(SkinModel, MovesWithARigidMotion) {
   for (const auto& p : pts) moved.push_back(T * p);
   const CylFrame frame2(T * kFrame.origin(), T.linear() * kFrame.ez(), T.linear() * kFrame.ey());
   const SkinModel a = SkinModel::fit(pts, kFrame), b = SkinModel::fit(moved, frame2);
-  for (const Eigen::Vector3d q : {Eigen::Vector3d(2, 0, 3), Eigen::Vector3d(9, 0, 10), Eigen::Vector3d(0, 5, 12)})
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(2, 0, 3), Eigen::Vector3d(9, 0, 10), Eigen::Vector3d(0, 5, 12)})
     EXPECT_NEAR(a.distance(q), b.distance(T * q), 1e-3);
 }
 
