@@ -45,11 +45,41 @@ std::vector<std::uint8_t> clearanceFree(const GridGeometry& g, const std::vector
   const double c2 = clearance * clearance;
   std::vector<std::uint8_t> free;
   detail::assignLarge(free, g.cells(), std::uint8_t(0));
+  // Per row, the least row distance over each cell's window of columns
+  // (van Herk / Gil-Werman: block prefix and suffix minima over the row
+  // padded with `none`): where even that one lies farther than the
+  // clearance across, no column of the window can block the cell (du^2 +
+  // dv^2 >= du^2, rounding being monotone), and the cell is free without
+  // the loop over 2 reach + 1 columns. Most cells are far from obstacles.
+  const std::size_t w = std::size_t(2 * reach + 1), padded = std::size_t(cols) + 2 * std::size_t(reach);
+  const std::size_t blocks = (padded + w - 1) / w * w;
+  std::vector<std::int32_t> pre(blocks, none), suf(blocks, none);
   for (int i = 0; i < rows; ++i) {
+    const std::int32_t* vr = &v[g.index(i, 0)];
+    for (std::size_t q = 0; q < blocks; ++q) {
+      const std::size_t col = q - std::size_t(reach);  // wraps below 0: a pad
+      const std::int32_t x = q >= std::size_t(reach) && col < std::size_t(cols) ? vr[col] : none;
+      pre[q] = q % w == 0 ? x : std::min(pre[q - 1], x);
+    }
+    for (std::size_t q = blocks; q-- > 0;) {
+      const std::size_t col = q - std::size_t(reach);
+      const std::int32_t x = q >= std::size_t(reach) && col < std::size_t(cols) ? vr[col] : none;
+      suf[q] = q % w == w - 1 ? x : std::min(suf[q + 1], x);
+    }
     for (int j = 0; j < cols; ++j) {
       const std::size_t k = g.index(i, j);
       if (!b[k]) continue;
       const double across = double(radius[k]) * g.dtheta;
+      const std::int32_t nearest = std::min(suf[std::size_t(j)], pre[std::size_t(j) + w - 1]);
+      if (nearest == none) {
+        free[k] = 1;
+        continue;
+      }
+      const double du_min = across * nearest;
+      if (du_min * du_min > c2) {
+        free[k] = 1;
+        continue;
+      }
       bool blocked = false;
       for (int jj = std::max(0, j - reach); jj <= std::min(cols - 1, j + reach) && !blocked; ++jj) {
         const std::int32_t rows_away = v[g.index(i, jj)];
