@@ -13,6 +13,7 @@
 #include "climbcover/plan/border_pass.hpp"
 #include "climbcover/plan/sensor_footprint.hpp"
 #include "climbcover/plan/traversability.hpp"
+#include "large_buffer.hpp"
 
 namespace climbcover {
 namespace {
@@ -86,6 +87,14 @@ class ReachColumns {
     // with their reach, and those of reach 0 (see reachOf).
     std::vector<std::pair<int, int>> far;
     std::vector<int> own;
+    // The row offsets |di| from which mayReachDiagonally lets a region
+    // cell of the column reach a target |dj| columns away lie within
+    // |dj| diag_lo - diag_l .. |dj| diag_hi + diag_l (diagonalRows): the
+    // least and most (cm / rm)^2, and the most limit / rm^2, over the
+    // region cells the skip bounds. diag_full: some cell is not bounded
+    // (the ring is short, or the metric is not finite).
+    double diag_lo = std::numeric_limits<double>::infinity(), diag_hi = 0, diag_l = 0;
+    bool diag_full = false;
   };
 
   ReachColumns(const Traversability& t, int region, const SensorFootprint& fp)
@@ -103,14 +112,45 @@ class ReachColumns {
     return c;
   }
 
+  // The row offsets [lo, hi] (lo >= 1) that may hold a region cell of
+  // column j that mayReachDiagonally lets through for a target a >= 1
+  // columns away: it passes only where x = |di| rm^2 and y = a cm^2 satisfy
+  // y <= (x + limit)(1 + 1e-9) and x <= (y + limit)(1 + 1e-9), that is
+  // a d / (1 + 1e-9) - l <= |di| <= (a d + l)(1 + 1e-9), d = (cm / rm)^2
+  // and l = limit / rm^2; widened by 1e-6 and a row each side against
+  // rounding. Every row where a cell is not bounded.
+  std::pair<int, int> diagonalRows(int j, int a, int rows) {
+    const Column& c = at(j);
+    if (c.diag_full) return {1, rows};
+    if (!(c.diag_hi > 0)) return {1, 0};  // no region cell
+    const double lo = std::floor(a * c.diag_lo * (1 - 1e-6) - c.diag_l * (1 + 1e-6)) - 1;
+    const double hi = std::ceil((a * c.diag_hi + c.diag_l) * (1 + 1e-6)) + 1;
+    return {int(std::max(1.0, lo)), int(std::min(double(rows), hi))};
+  }
+
   // Calls visit(i) for the region rows of column j in [lo, hi], which may
   // run past either end of the ring by less than one ring (it wraps).
   template <class Visit>
   void forRows(int j, int lo, int hi, Visit&& visit) {
-    const std::vector<int>& rows = at(j).rows;
+    forSorted(at(j).rows, [](int i) { return i; }, lo, hi, visit);
+  }
+  // The same over the column's far list (withReach first), calling
+  // visit(i, reach).
+  template <class Visit>
+  void forFar(int j, int lo, int hi, Visit&& visit) {
+    forSorted(at(j).far, [](const std::pair<int, int>& f) { return f.first; }, lo, hi,
+              [&](const std::pair<int, int>& f) { visit(f.first, f.second); });
+  }
+
+ private:
+  // visit(e) for the entries e of `list` (ascending by row(e)) whose row
+  // lies in [lo, hi], wrapped round the ring.
+  template <class List, class Row, class Visit>
+  void forSorted(const List& list, Row&& row, int lo, int hi, Visit&& visit) {
     const int i_max = t_.geometry.i_max;
     const auto piece = [&](int a, int b) {
-      for (auto r = std::lower_bound(rows.begin(), rows.end(), a); r != rows.end() && *r <= b; ++r) visit(*r);
+      auto r = std::lower_bound(list.begin(), list.end(), a, [&](const auto& e, int x) { return row(e) < x; });
+      for (; r != list.end() && row(*r) <= b; ++r) visit(*r);
     };
     if (hi - lo + 1 >= i_max) {
       piece(0, i_max - 1);
@@ -125,8 +165,8 @@ class ReachColumns {
     }
   }
 
- private:
   void build(int j, Column& c) {
+
     const GridGeometry& g = t_.geometry;
     c.built = true;
     double max_rm = 0;
@@ -138,6 +178,18 @@ class ReachColumns {
       const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
       c.slope_lo = std::min(c.slope_lo, sl);
       c.slope_hi = std::max(c.slope_hi, sl);
+      // As mayReachDiagonally tests it.
+      const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
+      if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
+        const double s = frm + fcm, l = (0.5 * s + 1e-9) * s / (frm * frm), d = fcm * fcm / (frm * frm);
+        if (std::isfinite(l) && std::isfinite(d)) {
+          c.diag_lo = std::min(c.diag_lo, d);
+          c.diag_hi = std::max(c.diag_hi, d);
+          c.diag_l = std::max(c.diag_l, l);
+          continue;
+        }
+      }
+      c.diag_full = true;
     }
     c.rate = max_rm / (std::sqrt(max_rm * max_rm + g.dz * g.dz) * g.dz);
   }
@@ -191,7 +243,9 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
     CellIndex f;
   };
   std::vector<Candidate> near;
-  std::vector<std::uint32_t> seen;  // per cell, the last target it was a candidate of
+  // Per cell, the last target it was a candidate of: zero pages mapped on
+  // first touch, as only the cells near the targets are ever touched.
+  detail::LazyZeroArray<std::uint32_t> seen;
   std::optional<ReachColumns> columns;
   std::vector<std::pair<int, int>> bands;  // per column of the disc: the rows [lo, hi] of its diagonal band
   std::uint32_t generation = 0;
@@ -200,7 +254,7 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
       const std::size_t k = g.index(i, j);
       if (!target[k] || scanned[k] || t.free[k]) continue;
       if (!columns) {
-        seen.assign(g.cells(), 0);
+        seen = detail::LazyZeroArray<std::uint32_t>(g.cells());
         columns.emplace(t, region, fp);
       }
       const double rm = fp.rowMetres(k), cm = fp.columnMetres(k);
@@ -261,6 +315,16 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         if (top > rows) return {0, rows};
         return {std::max(0, int(std::floor((a - 0.5) * s_lo - 0.5))), int(top)};
       };
+      // The diagonal rows of column j + dj (ReachColumns::diagonalRows),
+      // cut to the disc: u^2 + v^2 <= h^2 needs |di| <= sqrt(h^2 - v^2) / rm
+      // (a row more against rounding).
+      const auto diagonalRange = [&](int dj) -> std::pair<int, int> {
+        const double v = dj * cm, room = h * h - v * v;
+        const int disc_rows = room < 0 ? 0 : int(std::min(double(rows), std::floor(std::sqrt(room) / rm * (1 + 1e-9)) + 1));
+        auto r = columns->diagonalRows(j + dj, std::abs(dj), rows);
+        r.second = std::min(r.second, disc_rows);
+        return r;
+      };
       double band_cells = 0;
       bands.assign(std::size_t(2 * cols + 1), {0, -1});  // empty where no region cell is near
       if (s_hi > 0)
@@ -270,6 +334,7 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
         }
       const double disc = double(2 * rows + 1) * double(2 * cols + 1);
       const double lines = 2 * rows + 2 * cols + band_cells;
+
       if (disc <= lines) {
         // A robot cell off the target's row passes its line over it only
         // across the axis or diagonally, and such a line's columns stay
@@ -286,12 +351,31 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
           const int jj = j + dj, a = std::abs(dj);
           if (a > h * columns->at(jj).rate + 1) {
             if (t.region[g.index(i, jj)] == region) consider(i, jj);
-          } else if (!whole) {
+          } else if (!whole && dj == 0) {
             columns->forRows(jj, i - rows, i + rows, [&](int ii) { consider(ii, jj); });
+          } else if (!whole) {
+            // Off the target's row only the diagonal rows can pass consider.
+            if (t.region[g.index(i, jj)] == region) consider(i, jj);
+            const auto [lo, hi] = diagonalRange(dj);
+            if (lo <= hi) {
+              columns->forRows(jj, i + lo, i + hi, [&](int ii) { consider(ii, jj); });
+              columns->forRows(jj, i - hi, i - lo, [&](int ii) { consider(ii, jj); });
+            }
           } else {
             const ReachColumns::Column& col = columns->withReach(jj);
-            for (const auto& [ii, reach] : col.far)
+            // Off the target's column only the far cells on the diagonal
+            // rows can pass consider (every row is one where the column
+            // holds a cell the skip does not bound).
+            const auto [lo, hi] = dj != 0 ? diagonalRange(dj) : std::pair<int, int>{0, rows};
+            const auto far = [&](int ii, int reach) {
               if (reach >= a) consider(ii, jj);
+            };
+            if (dj == 0 || col.diag_full) {
+              for (const auto& [ii, reach] : col.far) far(ii, reach);
+            } else if (lo <= hi) {
+              columns->forFar(jj, i + lo, i + hi, far);
+              columns->forFar(jj, i - hi, i - lo, far);
+            }
             if (dj == 0)
               for (int ii : col.own) consider(ii, jj);
             else if (t.region[g.index(i, jj)] == region)
@@ -299,14 +383,19 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
           }
         }
       } else {
+        // Only the region's rows of each column are visited (consider
+        // rejects the others): near the tips most cells of the bands are not
+        // the region's, and the order of the visits changes no candidate.
         for (int dj = -cols; dj <= cols; ++dj) consider(i, j + dj);
-        for (int di = -rows; di <= rows; ++di) consider(g.wrapRow(i + di), j);
-        for (int dj = -cols; dj <= cols; ++dj) {
-          const auto [lo, hi] = bands[std::size_t(dj + cols)];
-          for (int r = lo; r <= hi; ++r) {
-            consider(g.wrapRow(i + r), j + dj);
-            consider(g.wrapRow(i - r), j + dj);
-          }
+        columns->forRows(j, i - rows, i + rows, [&](int ii) { consider(ii, j); });
+        for (int dj = std::max(-cols, -j); dj <= std::min(cols, g.j_max - 1 - j); ++dj) {
+          const auto [blo, bhi] = bands[std::size_t(dj + cols)];
+          if (dj == 0 || bhi < blo) continue;
+          const auto [dlo, dhi] = diagonalRange(dj);
+          const int lo = std::max(blo, dlo), hi = std::min(bhi, dhi);
+          if (hi < lo) continue;
+          columns->forRows(j + dj, i + lo, i + hi, [&](int ii) { consider(ii, j + dj); });
+          columns->forRows(j + dj, i - hi, i - lo, [&](int ii) { consider(ii, j + dj); });
         }
       }
       std::sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
@@ -345,6 +434,7 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
           }
         if (placed) break;
       }
+
     }
 }
 

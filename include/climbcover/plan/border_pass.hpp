@@ -82,7 +82,10 @@ std::vector<BorderPass> traceBorderPasses(const Traversability& grids, int regio
 // per target rather than O((l_sensor / delta)^2). Where the disc is
 // searched (near the tips) it visits the region's rows of each column from
 // a sorted list, and candidates that no direction of the test could accept
-// are dropped before the sort (src/plan/reach_pass.cpp).
+// are dropped before the sort (src/plan/reach_pass.cpp). Off the target's
+// row and column, both searches visit only the rows of each column where
+// that drop can let a cell through (ReachColumns::diagonalRows), so a
+// target costs about the length of its lines, not the cells of its disc.
 void addReachPasses(const Traversability& grids, int region, SensorFootprint& footprint,
                     std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target,
                     std::vector<BorderPass>& passes);
