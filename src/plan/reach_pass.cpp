@@ -434,7 +434,6 @@ void addReachPasses(const Traversability& t, int region, SensorFootprint& fp, st
           }
         if (placed) break;
       }
-
     }
 }
 

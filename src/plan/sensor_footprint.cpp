@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "large_buffer.hpp"
+#include <new>
+
+#include "climbcover/core/huge_pages.hpp"
 
 namespace climbcover {
 namespace {
@@ -22,20 +24,22 @@ void direction(const std::vector<CellIndex>& c, std::size_t n, int& di, int& dj)
 
 }  // namespace
 
-SensorFootprint::SensorFootprint(const GridAssets& a, double width) : g_(a.geometry), width_(width) {
+SensorFootprint::SensorFootprint(const GridAssets& a, double width)
+    : g_(a.geometry), width_(width), radius_(a.radius.data()) {
   const GridGeometry& g = a.geometry;
-  detail::assignLarge(row_m_, g.cells(), 0.0);
-  detail::assignLarge(col_m_, g.cells(), 0.0);
-  detail::assignLarge(stamp_, g.cells(), std::uint32_t(0));
-  detail::assignLarge(arc_, g.cells(), 0.0);
+  const std::size_t n = g.cells();
+  col_m_.reset(new double[n]);
+  arc_.reset(new double[n]);
+  stamp_.reset(static_cast<std::uint32_t*>(std::calloc(n == 0 ? 1 : n, sizeof(std::uint32_t))));
+  if (!stamp_) throw std::bad_alloc();
+  detail::adviseHugePages(col_m_.get(), n * sizeof(double));
+  detail::adviseHugePages(arc_.get(), n * sizeof(double));
+  detail::adviseHugePages(stamp_.get(), n * sizeof(std::uint32_t));
   const auto rho = [&](int i, int j) { return double(a.radius[g.index(i, j)]); };
   for (int i = 0; i < g.i_max; ++i)
     for (int j = 0; j < g.j_max; ++j) {
       const std::size_t k = g.index(i, j);
       const double r = rho(i, j);
-      // Cells without a surface get the median barrel-like metric of a
-      // unit radius; no run scans from them, they are only ever targets.
-      row_m_[k] = std::isfinite(r) && r > 0 ? r * g.dtheta : g.dtheta;
       const double before = j > 0 ? rho(i, j - 1) : NAN, after = j + 1 < g.j_max ? rho(i, j + 1) : NAN;
       double slope = 0;
       if (std::isfinite(before) && std::isfinite(after))
@@ -48,6 +52,8 @@ SensorFootprint::SensorFootprint(const GridAssets& a, double width) : g_(a.geome
       if (j > 0) {
         const double step = std::isfinite(before) && std::isfinite(r) ? r - before : 0;
         arc_[k] = arc_[k - 1] + std::sqrt(g.dz * g.dz + step * step);
+      } else {
+        arc_[k] = 0;
       }
     }
 }
@@ -62,7 +68,7 @@ bool SensorFootprint::covers(CellIndex at, int di, int dj, std::size_t k) const 
     const double d = arc_[k] - arc_[ka];
     return std::abs(d) <= half + 1e-9;
   }
-  const double rm = row_m_[ka], cm = col_m_[ka];
+  const double rm = rowMetres(ka), cm = col_m_[ka];
   if (di == 0) {  // the row band of column at.j, across the seam
     if (c.j != at.j) return false;
     const int m = int(std::floor(half / rm + 1e-9));
@@ -122,8 +128,9 @@ void SensorFootprint::addRun(const std::vector<CellIndex>& cells, std::vector<st
     int di, dj;
     direction(cells, n, di, dj);
     line(cells[n], di, dj, [&](std::size_t k) {
-      if (stamp_[k] == generation_) return;
-      stamp_[k] = generation_;
+      std::uint32_t& stamp = stamp_.get()[k];
+      if (stamp == generation_) return;
+      stamp = generation_;
       if (count[k] < 0xffff) ++count[k];
     });
   }

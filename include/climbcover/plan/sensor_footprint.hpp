@@ -22,6 +22,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "climbcover/core/grid.hpp"
@@ -30,11 +32,17 @@ namespace climbcover {
 
 class SensorFootprint {
  public:
+  // `assets` must outlive the footprint (its radius is read, not copied).
   SensorFootprint(const GridAssets& assets, double width);
 
   double width() const { return width_; }
   // Metres per row (across) and per column (along the meridian) at cell k.
-  double rowMetres(std::size_t k) const { return row_m_[k]; }
+  // Cells without a surface get the median barrel-like metric of a unit
+  // radius; no run scans from them, they are only ever targets.
+  double rowMetres(std::size_t k) const {
+    const double r = radius_[k];
+    return std::isfinite(r) && r > 0 ? r * g_.dtheta : g_.dtheta;
+  }
   double columnMetres(std::size_t k) const { return col_m_[k]; }
   // Skin distance along cell k's row (its meridian) from column 0 to k.
   double meridian(std::size_t k) const { return arc_[k]; }
@@ -61,18 +69,25 @@ class SensorFootprint {
   void addRun(const std::vector<CellIndex>& cells, std::vector<std::uint16_t>& count);
 
  private:
+  // Per-cell arrays of ten million cells cost more to page in and fill than
+  // to compute: they are allocated untouched (and advised for huge pages),
+  // and each is written once, by the constructor or (stamp_) lazily from
+  // zero pages.
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
   GridGeometry g_;
   double width_;
-  std::vector<double> row_m_, col_m_;
-  std::vector<double> arc_;  // per row, the skin distance along the meridian from column 0
-  std::vector<std::uint32_t> stamp_;
+  const float* radius_;
+  std::unique_ptr<double[]> col_m_;
+  std::unique_ptr<double[]> arc_;  // per row, the skin distance along the meridian from column 0
+  std::unique_ptr<std::uint32_t, Free> stamp_;
   std::uint32_t generation_ = 0;
 };
 
 template <class Visit>
 void SensorFootprint::line(CellIndex at, int di, int dj, Visit&& visit) const {
   const std::size_t k = g_.index(at);
-  const double rm = row_m_[k], cm = col_m_[k];
   const double half = width_ / 2;
   if (dj == 0) {  // travel along i (every inspection segment): the line follows the meridian
     const double* s = &arc_[k - std::size_t(at.j)];
@@ -82,6 +97,7 @@ void SensorFootprint::line(CellIndex at, int di, int dj, Visit&& visit) const {
     for (int j = at.j + 1; j < g_.j_max && s[j] - here <= half + 1e-9; ++j) visit(k + std::size_t(j - at.j));
     return;
   }
+  const double rm = rowMetres(k), cm = col_m_[k];
   if (di == 0) {  // travel along j: the line is the row band, across the seam
     const int m = int(std::floor(half / rm + 1e-9));
     for (int i = at.i - m; i <= at.i + m; ++i) visit(g_.index(g_.wrapRow(i), at.j));
