@@ -68,8 +68,9 @@ bool mayReachInColumn(const Traversability& t, int region, const SensorFootprint
   return std::abs(di) * frm * frm <= limit * (1 + 1e-9);
 }
 
-// Per column, what the reach search needs of the region's cells, built
-// when a target's disc first reaches the column. Near the nose and tail
+// Per column, what the reach search needs of the region's cells, built for
+// every column in one pass over the grid (the far lists when a target's
+// disc first needs them). Near the nose and tail
 // tips the disc of a target is its whole ring, hundreds of rows of which
 // some are the region's, and most of those cannot put a line over a target
 // in another column: the search visits the region rows of a column only,
@@ -77,8 +78,7 @@ bool mayReachInColumn(const Traversability& t, int region, const SensorFootprint
 class ReachColumns {
  public:
   struct Column {
-    bool built = false, reach_built = false;
-    std::vector<int> rows;  // the region's rows, ascending
+    bool reach_built = false;
     // The most columns per metre a line from the column's region cells
     // crosses (from their largest row width), and the least and most
     // (cm / rm)^2 of them: the rows per column of a diagonal line.
@@ -98,16 +98,18 @@ class ReachColumns {
   };
 
   ReachColumns(const Traversability& t, int region, const SensorFootprint& fp)
-      : t_(t), fp_(fp), region_(region), columns_(std::size_t(t.geometry.j_max)) {}
-
-  const Column& at(int j) {
-    Column& c = columns_[std::size_t(j)];
-    if (!c.built) build(j, c);
-    return c;
+      : t_(t),
+        fp_(fp),
+        region_(region),
+        words_((std::size_t(t.geometry.i_max) + 63) / 64),
+        columns_(std::size_t(t.geometry.j_max)),
+        rows_(std::size_t(t.geometry.j_max) * words_, 0) {
+    build();
   }
+
+  const Column& at(int j) const { return columns_[std::size_t(j)]; }
   const Column& withReach(int j) {
     Column& c = columns_[std::size_t(j)];
-    if (!c.built) build(j, c);
     if (!c.reach_built) buildReach(j, c);
     return c;
   }
@@ -131,8 +133,17 @@ class ReachColumns {
   // Calls visit(i) for the region rows of column j in [lo, hi], which may
   // run past either end of the ring by less than one ring (it wraps).
   template <class Visit>
-  void forRows(int j, int lo, int hi, Visit&& visit) {
-    forSorted(at(j).rows, [](int i) { return i; }, lo, hi, visit);
+  void forRows(int j, int lo, int hi, Visit&& visit) const {
+    const std::uint64_t* bits = &rows_[std::size_t(j) * words_];
+    const auto piece = [&](int a, int b) {
+      for (int w = a >> 6; w <= b >> 6; ++w) {
+        std::uint64_t m = bits[w];
+        if (w == a >> 6) m &= ~std::uint64_t(0) << (a & 63);
+        if (w == b >> 6 && (b & 63) != 63) m &= (std::uint64_t(1) << ((b & 63) + 1)) - 1;
+        for (; m; m &= m - 1) visit(w * 64 + __builtin_ctzll(m));
+      }
+    };
+    wrapped(lo, hi, piece);
   }
   // The same over the column's far list (withReach first), calling
   // visit(i, reach).
@@ -146,12 +157,19 @@ class ReachColumns {
   // visit(e) for the entries e of `list` (ascending by row(e)) whose row
   // lies in [lo, hi], wrapped round the ring.
   template <class List, class Row, class Visit>
-  void forSorted(const List& list, Row&& row, int lo, int hi, Visit&& visit) {
-    const int i_max = t_.geometry.i_max;
+  void forSorted(const List& list, Row&& row, int lo, int hi, Visit&& visit) const {
     const auto piece = [&](int a, int b) {
       auto r = std::lower_bound(list.begin(), list.end(), a, [&](const auto& e, int x) { return row(e) < x; });
       for (; r != list.end() && row(*r) <= b; ++r) visit(*r);
     };
+    wrapped(lo, hi, piece);
+  }
+  // piece(a, b) for the pieces in [0, i_max) of the rows [lo, hi], which
+  // may run past either end of the ring by less than one ring, in
+  // ascending order of the pieces' rows.
+  template <class Piece>
+  void wrapped(int lo, int hi, Piece&& piece) const {
+    const int i_max = t_.geometry.i_max;
     if (hi - lo + 1 >= i_max) {
       piece(0, i_max - 1);
     } else if (lo < 0) {
@@ -165,33 +183,39 @@ class ReachColumns {
     }
   }
 
-  void build(int j, Column& c) {
-
+  // Every column at once, in the grid's row-major order (a column's cells
+  // are a row apart in memory): the region's rows as bits, and the metric
+  // bounds of each column, the same whatever the order of the cells.
+  void build() {
     const GridGeometry& g = t_.geometry;
-    c.built = true;
-    double max_rm = 0;
-    for (int i = 0; i < g.i_max; ++i) {
-      const std::size_t q = g.index(i, j);
-      if (t_.region[q] != region_) continue;
-      c.rows.push_back(i);
-      max_rm = std::max(max_rm, fp_.rowMetres(q));
-      const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
-      c.slope_lo = std::min(c.slope_lo, sl);
-      c.slope_hi = std::max(c.slope_hi, sl);
-      // As mayReachDiagonally tests it.
-      const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
-      if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
-        const double s = frm + fcm, l = (0.5 * s + 1e-9) * s / (frm * frm), d = fcm * fcm / (frm * frm);
-        if (std::isfinite(l) && std::isfinite(d)) {
-          c.diag_lo = std::min(c.diag_lo, d);
-          c.diag_hi = std::max(c.diag_hi, d);
-          c.diag_l = std::max(c.diag_l, l);
-          continue;
+    std::vector<double> max_rm(std::size_t(g.j_max), 0.0);
+    for (int i = 0; i < g.i_max; ++i)
+      for (int j = 0; j < g.j_max; ++j) {
+        const std::size_t q = g.index(i, j);
+        if (t_.region[q] != region_) continue;
+        Column& c = columns_[std::size_t(j)];
+        rows_[std::size_t(j) * words_ + std::size_t(i >> 6)] |= std::uint64_t(1) << (i & 63);
+        max_rm[std::size_t(j)] = std::max(max_rm[std::size_t(j)], fp_.rowMetres(q));
+        const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
+        c.slope_lo = std::min(c.slope_lo, sl);
+        c.slope_hi = std::max(c.slope_hi, sl);
+        // As mayReachDiagonally tests it.
+        const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
+        if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
+          const double s = frm + fcm, l = (0.5 * s + 1e-9) * s / (frm * frm), d = fcm * fcm / (frm * frm);
+          if (std::isfinite(l) && std::isfinite(d)) {
+            c.diag_lo = std::min(c.diag_lo, d);
+            c.diag_hi = std::max(c.diag_hi, d);
+            c.diag_l = std::max(c.diag_l, l);
+            continue;
+          }
         }
+        c.diag_full = true;
       }
-      c.diag_full = true;
+    for (int j = 0; j < g.j_max; ++j) {
+      const double m = max_rm[std::size_t(j)];
+      columns_[std::size_t(j)].rate = m / (std::sqrt(m * m + g.dz * g.dz) * g.dz);
     }
-    c.rate = max_rm / (std::sqrt(max_rm * max_rm + g.dz * g.dz) * g.dz);
   }
 
   // The farthest column offset from which the line of region cell (i, j)
@@ -203,13 +227,13 @@ class ReachColumns {
     const GridGeometry& g = t_.geometry;
     c.reach_built = true;
     const int half_ring = g.i_max / 2 + 1;
-    for (int i : c.rows) {
+    forRows(j, 0, g.i_max - 1, [&](int i) {
       const std::size_t q = g.index(i, j);
       const auto in = [&](int si, int sj) { return g.inside(i + si, j + sj) && t_.region[g.index(i + si, j + sj)] == region_; };
       const bool diagonal = in(-1, -1) || in(-1, 1) || in(1, -1) || in(1, 1);
       if (!diagonal) {
         if (in(0, -1) || in(0, 1)) c.own.push_back(i);
-        continue;
+        return;
       }
       int reach = std::numeric_limits<int>::max();
       const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
@@ -222,13 +246,15 @@ class ReachColumns {
         c.far.push_back({i, reach});
       else
         c.own.push_back(i);
-    }
+    });
   }
 
   const Traversability& t_;
   const SensorFootprint& fp_;
   int region_;
+  std::size_t words_;  // per column: bit i of its rows_ words set where row i is the region's
   std::vector<Column> columns_;
+  std::vector<std::uint64_t> rows_;
 };
 
 }  // namespace
