@@ -68,9 +68,8 @@ bool mayReachInColumn(const Traversability& t, int region, const SensorFootprint
   return std::abs(di) * frm * frm <= limit * (1 + 1e-9);
 }
 
-// Per column, what the reach search needs of the region's cells, built for
-// every column in one pass over the grid (the far lists when a target's
-// disc first needs them). Near the nose and tail
+// Per column, what the reach search needs of the region's cells, built
+// when a target's disc first reaches the column. Near the nose and tail
 // tips the disc of a target is its whole ring, hundreds of rows of which
 // some are the region's, and most of those cannot put a line over a target
 // in another column: the search visits the region rows of a column only,
@@ -78,7 +77,7 @@ bool mayReachInColumn(const Traversability& t, int region, const SensorFootprint
 class ReachColumns {
  public:
   struct Column {
-    bool reach_built = false;
+    bool built = false, reach_built = false;
     // The most columns per metre a line from the column's region cells
     // crosses (from their largest row width), and the least and most
     // (cm / rm)^2 of them: the rows per column of a diagonal line.
@@ -103,13 +102,16 @@ class ReachColumns {
         region_(region),
         words_((std::size_t(t.geometry.i_max) + 63) / 64),
         columns_(std::size_t(t.geometry.j_max)),
-        rows_(std::size_t(t.geometry.j_max) * words_, 0) {
-    build();
-  }
+        rows_(std::size_t(t.geometry.j_max) * words_, 0) {}
 
-  const Column& at(int j) const { return columns_[std::size_t(j)]; }
+  const Column& at(int j) {
+    Column& c = columns_[std::size_t(j)];
+    if (!c.built) build(j, c);
+    return c;
+  }
   const Column& withReach(int j) {
     Column& c = columns_[std::size_t(j)];
+    if (!c.built) build(j, c);
     if (!c.reach_built) buildReach(j, c);
     return c;
   }
@@ -133,7 +135,8 @@ class ReachColumns {
   // Calls visit(i) for the region rows of column j in [lo, hi], which may
   // run past either end of the ring by less than one ring (it wraps).
   template <class Visit>
-  void forRows(int j, int lo, int hi, Visit&& visit) const {
+  void forRows(int j, int lo, int hi, Visit&& visit) {
+    at(j);
     const std::uint64_t* bits = &rows_[std::size_t(j) * words_];
     const auto piece = [&](int a, int b) {
       for (int w = a >> 6; w <= b >> 6; ++w) {
@@ -183,39 +186,34 @@ class ReachColumns {
     }
   }
 
-  // Every column at once, in the grid's row-major order (a column's cells
-  // are a row apart in memory): the region's rows as bits, and the metric
-  // bounds of each column, the same whatever the order of the cells.
-  void build() {
+  // The region's rows as bits, and the metric bounds of the column.
+  void build(int j, Column& c) {
     const GridGeometry& g = t_.geometry;
-    std::vector<double> max_rm(std::size_t(g.j_max), 0.0);
-    for (int i = 0; i < g.i_max; ++i)
-      for (int j = 0; j < g.j_max; ++j) {
-        const std::size_t q = g.index(i, j);
-        if (t_.region[q] != region_) continue;
-        Column& c = columns_[std::size_t(j)];
-        rows_[std::size_t(j) * words_ + std::size_t(i >> 6)] |= std::uint64_t(1) << (i & 63);
-        max_rm[std::size_t(j)] = std::max(max_rm[std::size_t(j)], fp_.rowMetres(q));
-        const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
-        c.slope_lo = std::min(c.slope_lo, sl);
-        c.slope_hi = std::max(c.slope_hi, sl);
-        // As mayReachDiagonally tests it.
-        const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
-        if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
-          const double s = frm + fcm, l = (0.5 * s + 1e-9) * s / (frm * frm), d = fcm * fcm / (frm * frm);
-          if (std::isfinite(l) && std::isfinite(d)) {
-            c.diag_lo = std::min(c.diag_lo, d);
-            c.diag_hi = std::max(c.diag_hi, d);
-            c.diag_l = std::max(c.diag_l, l);
-            continue;
-          }
+    c.built = true;
+    std::uint64_t* bits = &rows_[std::size_t(j) * words_];
+    double max_rm = 0;
+    for (int i = 0; i < g.i_max; ++i) {
+      const std::size_t q = g.index(i, j);
+      if (t_.region[q] != region_) continue;
+      bits[i >> 6] |= std::uint64_t(1) << (i & 63);
+      max_rm = std::max(max_rm, fp_.rowMetres(q));
+      const double r = fp_.columnMetres(q) / fp_.rowMetres(q), sl = r * r;
+      c.slope_lo = std::min(c.slope_lo, sl);
+      c.slope_hi = std::max(c.slope_hi, sl);
+      // As mayReachDiagonally tests it.
+      const double frm = fp_.rowMetres(q), fcm = fp_.columnMetres(q);
+      if (!(g.i_max * frm <= fp_.width() + 2 * frm)) {
+        const double s = frm + fcm, l = (0.5 * s + 1e-9) * s / (frm * frm), d = fcm * fcm / (frm * frm);
+        if (std::isfinite(l) && std::isfinite(d)) {
+          c.diag_lo = std::min(c.diag_lo, d);
+          c.diag_hi = std::max(c.diag_hi, d);
+          c.diag_l = std::max(c.diag_l, l);
+          continue;
         }
-        c.diag_full = true;
       }
-    for (int j = 0; j < g.j_max; ++j) {
-      const double m = max_rm[std::size_t(j)];
-      columns_[std::size_t(j)].rate = m / (std::sqrt(m * m + g.dz * g.dz) * g.dz);
+      c.diag_full = true;
     }
+    c.rate = max_rm / (std::sqrt(max_rm * max_rm + g.dz * g.dz) * g.dz);
   }
 
   // The farthest column offset from which the line of region cell (i, j)
