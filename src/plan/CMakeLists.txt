@@ -2,6 +2,8 @@
 # areas, weighted A*, waypoints). Pure computation: no files, no CLI.
 add_library(climbcover_plan STATIC
   traversability.cpp
+  components.cpp
+  contours.cpp
   inspection_segment.cpp
   area.cpp
   connecting_segment.cpp
@@ -22,4 +24,4 @@ add_library(climbcover_plan STATIC
 find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan
   PUBLIC climbcover_core
-  PRIVATE opencv_core opencv_imgproc Threads::Threads)
+  PRIVATE Threads::Threads)

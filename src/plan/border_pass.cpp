@@ -6,10 +6,10 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
-#include <opencv2/imgproc.hpp>
 
 #include "climbcover/plan/sensor_footprint.hpp"
 #include "climbcover/plan/traversability.hpp"
+#include "contours.hpp"
 
 namespace climbcover {
 namespace {
@@ -109,16 +109,15 @@ double skinDistance(const GridAssets& a, CellIndex p, CellIndex q) {
 std::vector<BorderPass> traceBorderPasses(const Traversability& t, int region, SensorFootprint& fp,
                                           std::vector<std::uint16_t>& scanned, const std::vector<std::uint8_t>& target) {
   const GridGeometry& g = t.geometry;
-  cv::Mat1b mask(g.i_max, g.j_max, std::uint8_t(0));
+  std::vector<std::uint8_t> mask(g.cells());
   for (int i = 0; i < g.i_max; ++i)
-    for (int j = 0; j < g.j_max; ++j) mask(i, j) = t.region[g.index(i, j)] == region ? 1 : 0;
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    for (int j = 0; j < g.j_max; ++j) mask[g.index(i, j)] = t.region[g.index(i, j)] == region ? 1 : 0;
+  const std::vector<std::vector<ContourPoint>> contours = findContoursList(g.i_max, g.j_max, mask.data());
   std::vector<BorderPass> out;
   std::vector<CellIndex> c;
   for (const auto& contour : contours) {
     c.clear();
-    for (const cv::Point& p : contour) c.push_back({p.y, p.x});
+    for (const ContourPoint& p : contour) c.push_back({p.y, p.x});
     std::vector<std::uint8_t> border(c.size());
     for (std::size_t k = 0; k < c.size(); ++k) border[k] = onObstacleBorder(t, c[k]);
     const std::vector<std::uint8_t> useful = usefulCells(c, fp, scanned, target);

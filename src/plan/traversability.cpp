@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
-#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "climbcover/core/error.hpp"
+#include "components.hpp"
 #include "large_buffer.hpp"
 
 namespace climbcover {
@@ -97,9 +97,7 @@ int components(const GridGeometry& g, const std::uint8_t* mask, bool join_seam, 
                std::vector<std::size_t>* sizes) {
   detail::assignLarge(ids, g.cells(), std::int32_t(0));
   if (sizes) sizes->assign(1, 0);
-  cv::Mat1b m(g.i_max, g.j_max, const_cast<std::uint8_t*>(mask));
-  cv::Mat1i labels(g.i_max, g.j_max, ids.data());  // OpenCV writes straight into `ids`
-  const int n = cv::connectedComponents(m, labels, 8, CV_32S) - 1;
+  const int n = labelComponents8(g.i_max, g.j_max, mask, ids.data());
   if (n <= 0) return 0;
 
   std::vector<int> parent(std::size_t(n) + 1);

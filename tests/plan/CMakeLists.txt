@@ -13,5 +13,6 @@ climbcover_test(test_plan
     tour_test.cpp
     route_polish_test.cpp
     seam_turn_test.cpp
-  LIBS climbcover_plan climbcover_coverage)
+    raster_test.cpp
+  LIBS climbcover_plan climbcover_coverage opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
