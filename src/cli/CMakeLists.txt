@@ -19,7 +19,7 @@ add_executable(climbcover
   export_cmd.cpp
 )
 target_link_libraries(climbcover PRIVATE climbcover_cli_io climbcover_prepare climbcover_export climbcover_io climbcover_track CLI11::CLI11)
-target_link_libraries(climbcover PRIVATE climbcover_render climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
+target_link_libraries(climbcover PRIVATE climbcover_render_plain climbcover_cloud_lazy)  # PCL: the plugin, cloud_plugin.hpp
 target_link_libraries(climbcover PRIVATE climbcover_coverage climbcover_mesh_lazy)
 set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # One translation unit for the commands: each included CLI11 (header-only in
@@ -31,4 +31,4 @@ set_target_properties(climbcover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 set_target_properties(climbcover PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_compile_definitions(climbcover PRIVATE CLIMBCOVER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # export --ros loads the bag writer module at run time; build it with the executable.
-add_dependencies(climbcover climbcover-rosbag)
+add_dependencies(climbcover climbcover-rosbag climbcover-imaging)

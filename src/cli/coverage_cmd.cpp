@@ -21,8 +21,8 @@
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/mesh/mesh_plugin.hpp"
-#include "climbcover/render/coverage_figure.hpp"
-#include "climbcover/render/png.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
+#include "climbcover/render/figure_set.hpp"
 #include "climbcover/render/track_csv.hpp"
 
 namespace climbcover::cli {
@@ -205,13 +205,7 @@ CoverageOutcome measureCoverage(const io::PlanFolder& f, const CoverageOptions& 
 }
 
 std::vector<render::RenderedFile> coverageFigures(const io::PlanFolder& f, const CoverageOutcome& c) {
-  std::vector<render::RenderedFile> out;
-  for (const char* name : {"coverage", "coverage3d"}) {
-    const render::Figure fig = std::string(name) == "coverage" ? render::coverageFigure(f.assets, c.skin, c.passes, c.report)
-                                                               : render::coverage3dFigure(f.assets, c.skin, c.passes, c.report);
-    out.push_back({name, render::encodePng(fig.image), fig.image.cols, fig.image.rows});
-  }
-  return out;
+  return io::imaging::plugin().coverageFigures(f.assets, c.skin, c.passes, c.report);
 }
 
 CoverageOptions optionsFromCoverageJson(const fs::path& file) {

@@ -19,6 +19,7 @@
 #include "climbcover/export/gltf_plugin.hpp"
 #include "climbcover/export/scene_builder.hpp"
 #include "climbcover/export/write_plan.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "climbcover/plan/planner.hpp"
 #include "climbcover/prepare/prepare.hpp"
 #include "coverage_cmd.hpp"
@@ -111,7 +112,7 @@ void runDemo(const DemoOptions& o, const Output& out) {
   // coverage.json into the plan folder, its figures with the others.
   const io::PlanFolder plan_folder = io::loadPlanFolder(dir / "plan");
   const CoverageOutcome skin = measureCoverage(plan_folder, CoverageOptions{}, out);
-  std::vector<render::RenderedFile> rendered = render::renderFigures(figures);
+  std::vector<render::RenderedFile> rendered = climbcover::io::imaging::plugin().renderFigures(figures, {});
   for (render::RenderedFile& fig : coverageFigures(plan_folder, skin)) rendered.push_back(std::move(fig));
   {
     io::AtomicDir plan_out(dir / "plan", coverageFolderKind(), io::Existing::update);

@@ -1,7 +1,6 @@
 // climbcover command-line entry point. Exit status: 0 success, 2 bad input or
 // usage (one line on stderr naming the file or option), 1 internal error.
 #include <CLI/CLI.hpp>
-#include <opencv2/core.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -46,13 +45,6 @@ int main(int argc, char** argv) {
   using namespace climbcover;
   cli::preferLargePages();
   const MapsDump maps_dump;
-  // OpenCV's own threads (TBB) start on the first parallel call, which cost
-  // 4-50 ms in a fresh process against 0.3 ms for the work itself
-  // (connectedComponents on the paper's grid; docs/performance.md, "First
-  // call"). climbcover's images are small and the planner runs its own
-  // threads where they pay (PlannerSettings::threads), so OpenCV runs on the
-  // calling thread.
-  cv::setNumThreads(1);
   CLI::App app{
       "climbcover: full-coverage inspection paths for climbing robots on aircraft fuselages.\n"
       "Pipeline: inspect (mesh parts and labels) -> prepare (grid assets) -> plan (path).\n"

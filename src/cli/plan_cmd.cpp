@@ -10,6 +10,7 @@
 #include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/write_plan.hpp"
 #include "climbcover/io/atomic_dir.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/segment/radius_guard.hpp"
 #include "climbcover/plan/planner.hpp"
@@ -127,6 +128,9 @@ void runPlan(const PlanOptions& o, const Output& out) {
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
   io::AtomicDir::checkReplaceable(o.output, io::planFolderKind());  // before the planning
+  // plan.png is drawn by the imaging plugin (OpenCV): map it on another
+  // core while the assets are read and planned (docs/performance.md).
+  const io::imaging::Preload imaging;
 
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;

@@ -14,6 +14,7 @@
 #include "climbcover/export/plan_folder.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "climbcover/plan/planner.hpp"
 
 namespace climbcover::cli {
@@ -126,7 +127,7 @@ void run(const RenderOptions& o, const Output& out) {
   std::vector<std::string> rest, coverage_names;
   for (const std::string& n : only) (n == "coverage" || n == "coverage3d" ? coverage_names : rest).push_back(n);
   std::vector<render::RenderedFile> files;
-  if (only.empty() || !rest.empty()) files = render::renderFigures(in, rest);
+  if (only.empty() || !rest.empty()) files = io::imaging::plugin().renderFigures(in, rest);
   const fs::path coverage_file = input / skin::kCoverageJsonFile;
   const bool has_coverage = main_plan && fs::exists(coverage_file, ec);
   if (!coverage_names.empty() && !has_coverage)

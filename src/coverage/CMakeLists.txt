@@ -17,3 +17,6 @@ if(OpenMP_CXX_FOUND)
 else()
   target_compile_options(climbcover_coverage PRIVATE -Wno-unknown-pragmas)
 endif()
+# Linked into the imaging plugin too (io/imaging_plugin.hpp).
+set_target_properties(climbcover_coverage PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(climbcover_coverage PRIVATE -fno-semantic-interposition)

@@ -5,7 +5,6 @@ add_library(climbcover_export STATIC
   path_csv.cpp
   plan_json.cpp
   path_ply.cpp
-  plan_png.cpp
   write_plan.cpp
   plan_folder.cpp
   poses_csv.cpp
@@ -17,7 +16,12 @@ add_library(climbcover_export STATIC
 )
 target_link_libraries(climbcover_export
   PUBLIC climbcover_plan climbcover_io nlohmann_json::nlohmann_json
-  PRIVATE climbcover_track climbcover_coverage opencv_core opencv_imgproc climbcover_image_codec)
+  PRIVATE climbcover_track climbcover_coverage climbcover_image_codec)
+# plan.png, drawn with OpenCV: in the imaging plugin (io/imaging_plugin.hpp)
+# and the tests; write_plan.cpp reaches it through the plugin.
+add_library(climbcover_plan_png STATIC plan_png.cpp)
+target_link_libraries(climbcover_plan_png PUBLIC climbcover_plan climbcover_export PRIVATE opencv_core opencv_imgproc climbcover_image_codec)
+set_target_properties(climbcover_plan_png PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # glTF (tinygltf): gltf_scene.cpp is a library of its own, linked by the
 # tests and by the plugin climbcover-gltf.so (gltf_plugin.hpp), which the
@@ -40,3 +44,6 @@ climbcover_plugin(climbcover-rosbag SOURCES rosbag/ros_bag_module.cpp
 target_include_directories(climbcover-rosbag PRIVATE ${PROJECT_SOURCE_DIR}/include
   /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
   /usr/include/ament_index_cpp)
+# Linked into the imaging plugin too (io/imaging_plugin.hpp).
+set_target_properties(climbcover_export PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(climbcover_export PRIVATE -fno-semantic-interposition)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include "climbcover/io/image_codec.hpp"
+#include "climbcover/io/image_cv.hpp"
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <vector>
@@ -210,7 +211,7 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   // adaptive filters on this 1880 x 998 figure (level 3: 4-5 times), 32 %
   // larger (111 kB, not 84; level 3: 105 kB). Every `plan` writes it.
   try {
-    return encodePng(canvas, 1, PngFilters::up);
+    return encodePng(toImage(canvas), 1, PngFilters::up);
   } catch (const ImageCodecError& e) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
   }

@@ -5,7 +5,7 @@
 #include "climbcover/export/expected_coverage.hpp"
 #include "climbcover/export/path_csv.hpp"
 #include "climbcover/export/path_ply.hpp"
-#include "climbcover/export/plan_png.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "climbcover/export/poses_csv.hpp"
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
@@ -33,7 +33,7 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
     return expectedSkinCoverage(*skin, assets, plan.waypoints, plan.sensor_width);
   });
   const std::string csv = pathCsv(assets.geometry, plan);
-  const std::string png = planPng(assets, plan);
+  const std::string png = imaging::plugin().planPng(assets, plan);  // OpenCV: the plugin
   const std::string ply = pathPly(plan);
   const std::string poses = posesCsv(assets, plan);
   PlanJsonOptions json_options;

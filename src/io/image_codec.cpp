@@ -50,7 +50,7 @@ void pngRead(png_structp png, png_bytep data, png_size_t n) {
 }
 
 // The libpng calls of an encode, after setjmp; false when libpng failed.
-bool pngEncodeRows(png_structp png, png_infop info, const cv::Mat& m, int level, PngFilters filters,
+bool pngEncodeRows(png_structp png, png_infop info, const Image& m, int level, PngFilters filters,
                    png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   // As OpenCV 4.6's PngEncoder with IMWRITE_PNG_COMPRESSION: the level, the
@@ -114,8 +114,8 @@ bool pngReadRows(png_structp png, png_infop info, const PngHeader& h, int channe
 
 }  // namespace
 
-std::string encodePng(const cv::Mat& image, int level, PngFilters filters) {
-  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4) ||
+std::string encodePng(const Image& image, int level, PngFilters filters) {
+  if (image.depth() != ImageDepth::u8 || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4) ||
       image.empty())
     throw ImageCodecError("PNG encoding needs an 8-bit image of 1, 3 or 4 channels");
   std::string out;
@@ -125,14 +125,14 @@ std::string encodePng(const cv::Mat& image, int level, PngFilters filters) {
   if (!png) throw ImageCodecError("out of memory for the PNG encoder");
   png_infop info = png_create_info_struct(png);
   std::vector<png_bytep> rows(std::size_t(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.ptr<png_byte>(y));
+  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.ptr(y));
   const bool ok = info && pngEncodeRows(png, info, image, std::clamp(level, 0, 9), filters, rows.data());
   png_destroy_write_struct(&png, &info);
   if (!ok) throw ImageCodecError(std::string("libpng error: ") + state.message);
   return out;
 }
 
-cv::Mat decodePng(const std::string& bytes) {
+Image decodePng(const std::string& bytes) {
   PngState state;
   state.in = &bytes;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, pngError, pngWarning);
@@ -144,25 +144,24 @@ cv::Mat decodePng(const std::string& bytes) {
   }
   png_set_read_fn(png, &state, pngRead);
   PngHeader h;
-  cv::Mat m;
+  Image m;
   bool ok = pngReadHeader(png, info, h);
   if (ok) {
-    int type = CV_8UC1;
+    int channels = 1;
     switch (h.color_type) {
       case PNG_COLOR_TYPE_RGB:
-      case PNG_COLOR_TYPE_PALETTE: type = h.trns ? CV_8UC4 : CV_8UC3; break;
+      case PNG_COLOR_TYPE_PALETTE: channels = h.trns ? 4 : 3; break;
       case PNG_COLOR_TYPE_GRAY_ALPHA:
-      case PNG_COLOR_TYPE_RGB_ALPHA: type = CV_8UC4; break;
-      default: type = CV_8UC1;
+      case PNG_COLOR_TYPE_RGB_ALPHA: channels = 4; break;
+      default: channels = 1;
     }
-    if (h.bit_depth == 16) type = CV_MAKETYPE(CV_16U, CV_MAT_CN(type));
     if (!sizeWithinOpenCvLimits(h.width, h.height)) {
       ok = false;
       std::snprintf(state.message, sizeof state.message, "invalid image size");
     } else {
-      m.create(int(h.height), int(h.width), type);
+      m.create(int(h.height), int(h.width), channels, h.bit_depth == 16 ? ImageDepth::u16 : ImageDepth::u8);
       std::vector<png_bytep> rows(h.height);
-      for (int y = 0; y < m.rows; ++y) rows[std::size_t(y)] = m.ptr<png_byte>(y);
+      for (int y = 0; y < m.rows; ++y) rows[std::size_t(y)] = m.ptr(y);
       ok = pngReadRows(png, info, h, m.channels(), rows.data());
     }
   }
@@ -179,10 +178,10 @@ const tiff::PluginTable& tiffPlugin() {
 }
 }  // namespace
 
-std::string encodeFloatTiff(const cv::Mat& image) { return tiffPlugin().encode(image); }
+std::string encodeFloatTiff(const Image& image) { return tiffPlugin().encode(image); }
 
-cv::Mat decodeFloatTiff(const std::string& bytes) {
-  cv::Mat m;
+Image decodeFloatTiff(const std::string& bytes) {
+  Image m;
   if (tiff::decodeBaseline(bytes, m)) return m;
   return tiffPlugin().decode(bytes);
 }

@@ -1,9 +1,6 @@
 // Label image export and import (see label_image.hpp for the rules).
 #include "climbcover/io/label_image.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <array>
 #include <climits>
@@ -16,6 +13,7 @@
 #include "climbcover/io/assets_io.hpp"
 #include "climbcover/io/atomic_dir.hpp"
 #include "climbcover/io/image_codec.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "cell_text.hpp"
 #include "image_probe.hpp"
 
@@ -24,7 +22,7 @@ namespace fs = std::filesystem;
 namespace climbcover::io {
 namespace {
 
-std::string pngBytes(const cv::Mat& m, const char* what) {
+std::string pngBytes(const Image& m, const char* what) {
   try {
     return encodePng(m, 6);
   } catch (const ImageCodecError& e) {
@@ -44,11 +42,11 @@ struct Pixel {
 // Any PNG OpenCV decodes with IMREAD_UNCHANGED, as RGB + "alpha is 0".
 // OpenCV (libpng) already expands palette to RGB(A) and 1/2/4-bit grey to
 // 8-bit; 16-bit samples stay 16-bit and are accepted only when exact.
-std::vector<Pixel> toPixels(const cv::Mat& m, const std::string& source) {
+std::vector<Pixel> toPixels(const Image& m, const std::string& source) {
   const int ch = m.channels();
   if (ch < 1 || ch > 4) throw InputError(source, "decodes to " + std::to_string(ch) + " channels; expected RGB");
-  const bool wide = m.depth() == CV_16U;
-  if (!wide && m.depth() != CV_8U) throw InputError(source, "has an unsupported sample type; expected an 8-bit PNG");
+  const bool wide = m.depth() == ImageDepth::u16;
+  if (!wide && m.depth() != ImageDepth::u8) throw InputError(source, "has an unsupported sample type; expected an 8-bit PNG");
   std::vector<Pixel> out(std::size_t(m.rows) * std::size_t(m.cols));
   for (int r = 0; r < m.rows; ++r)
     for (int c = 0; c < m.cols; ++c) {
@@ -99,13 +97,16 @@ std::string encodeLabelImage(const GridAssets& grid, int scale) {
   const GridGeometry& g = grid.geometry;
   if (std::int64_t(g.i_max) * scale > INT_MAX / 4 || std::int64_t(g.j_max) * scale > INT_MAX / 4)
     throw std::invalid_argument("label image scale " + std::to_string(scale) + " is too large for this grid");
-  std::array<cv::Vec3b, 256> lut{};
-  for (const auto& l : grid.labels.all()) lut[l.id] = cv::Vec3b(l.color[2], l.color[1], l.color[0]);
+  std::array<std::array<std::uint8_t, 3>, 256> lut{};  // BGR, as the codec takes it
+  for (const auto& l : grid.labels.all()) lut[l.id] = {l.color[2], l.color[1], l.color[0]};
   encodeLabelsPng(grid);  // validates every label against the table, as at scale 1
-  cv::Mat m(g.i_max * scale, g.j_max * scale, CV_8UC3);
+  Image m(g.i_max * scale, g.j_max * scale, 3, ImageDepth::u8);
   for (int r = 0; r < m.rows; ++r) {
-    auto* row = m.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < m.cols; ++c) row[c] = lut[grid.label[g.index(r / scale, c / scale)]];
+    std::uint8_t* row = m.ptr(r);
+    for (int c = 0; c < m.cols; ++c) {
+      const auto& bgr = lut[grid.label[g.index(r / scale, c / scale)]];
+      std::copy(bgr.begin(), bgr.end(), row + 3 * c);
+    }
   }
   return pngBytes(m, "label image");
 }
@@ -120,26 +121,8 @@ std::string labelPaletteGpl(const LabelTable& labels, const std::string& name) {
   return s;
 }
 
-std::string encodeLegendPng(const LabelTable& labels) {
-  const int row_h = 28, width = 420, margin = 8;
-  const int n = int(labels.all().size());
-  cv::Mat m(margin * 2 + row_h * (n + 1), width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  cv::putText(m, "label (id)          robot may drive on it", {margin, margin + 18}, font, 0.5, {0, 0, 0}, 1,
-              cv::LINE_AA);
-  for (int k = 0; k < n; ++k) {
-    const LabelInfo& l = labels.all()[std::size_t(k)];
-    const int y = margin + row_h * (k + 1);
-    const cv::Rect swatch(margin, y + 3, 40, row_h - 6);
-    cv::rectangle(m, swatch, cv::Scalar(l.color[2], l.color[1], l.color[0]), cv::FILLED);
-    cv::rectangle(m, swatch, cv::Scalar(0, 0, 0), 1);  // black swatch (empty) stays visible on white
-    cv::putText(m, l.name + " (" + std::to_string(int(l.id)) + ")", {margin + 50, y + 19}, font, 0.5, {0, 0, 0}, 1,
-                cv::LINE_AA);
-    cv::putText(m, l.traversable ? "traversable" : "not traversable", {margin + 230, y + 19}, font, 0.5,
-                l.traversable ? cv::Scalar(0, 120, 0) : cv::Scalar(0, 0, 160), 1, cv::LINE_AA);
-  }
-  return pngBytes(m, "legend");
-}
+// Drawn with OpenCV's text, so in the imaging plugin (label_legend.cpp).
+std::string encodeLegendPng(const LabelTable& labels) { return imaging::plugin().legendPng(labels); }
 
 ExportedFiles exportLabelImage(const GridAssets& grid, const fs::path& image, int scale) {
   ExportedFiles f;
@@ -178,7 +161,7 @@ DecodedLabelImage decodeLabelImage(const std::string& bytes, const GridAssets& c
   out.scale = int(w / std::uint32_t(g.j_max));
 
   if (bytes.size() > std::size_t(INT_MAX)) throw InputError(source, "is too large (over 2 GB)");
-  cv::Mat m;
+  Image m;
   try {
     m = decodePng(bytes);
   } catch (const ImageCodecError&) {

@@ -9,7 +9,7 @@
 //   file holds the label colours as RGB.
 // Decode failures become an InputError naming the file, with libpng's or
 // libtiff's reason; neither library prints anything (image_codec.cpp).
-#include <opencv2/core.hpp>
+#include <algorithm>
 
 #include <array>
 #include <climits>
@@ -29,22 +29,21 @@
 namespace climbcover::io {
 namespace {
 
-std::string encode(const cv::Mat& m, const char* what) {
+std::string encode(const Image& m, const char* what) {
   try {
-    return m.depth() == CV_32F ? encodeFloatTiff(m) : encodePng(m, 6);
+    return m.depth() == ImageDepth::f32 ? encodeFloatTiff(m) : encodePng(m, 6);
   } catch (const ImageCodecError& e) {
     throw std::runtime_error(std::string("cannot encode ") + what + ": " + e.what());
   }
 }
 
-cv::Mat decode(const std::string& bytes, const std::string& source, bool tiff) {
-  cv::Mat m;
+Image decode(const std::string& bytes, const std::string& source, bool tiff) {
+  Image m;
   try {
     m = tiff ? decodeFloatTiff(bytes) : decodePng(bytes);
   } catch (const ImageCodecError& e) {
     throw InputError(source, std::string("cannot be decoded (corrupt or unsupported image): ") + e.what());
   }
-  if (!m.isContinuous()) m = m.clone();
   return m;
 }
 
@@ -59,7 +58,7 @@ void checkSize(std::uint32_t w, std::uint32_t h, const GridGeometry& g, const st
 }
 
 // Float TIFF of `channels` channels and exactly the grid's size.
-cv::Mat decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int channels, const std::string& source) {
+Image decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int channels, const std::string& source) {
   const detail::TiffInfo t = detail::probeTiff(bytes, source);
   checkSize(t.width, t.height, g, source);
   if (t.samples_per_pixel != channels)
@@ -71,8 +70,8 @@ cv::Mat decodeFloatTiff(const std::string& bytes, const GridGeometry& g, int cha
                              "with IMWRITE_TIFF_COMPRESSION");
   if (t.bits_per_sample != 32 || t.sample_format != 3)
     throw InputError(source, "holds " + detail::tiffSampleName(t) + " samples, expected 32-bit float");
-  cv::Mat m = decode(bytes, source, true);
-  if (m.depth() != CV_32F || m.channels() != channels || m.rows != g.i_max || m.cols != g.j_max)
+  Image m = decode(bytes, source, true);
+  if (m.depth() != ImageDepth::f32 || m.channels() != channels || m.rows != g.i_max || m.cols != g.j_max)
     throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.cols) + "x" +
                                  std::to_string(m.rows) + ", " + std::to_string(m.channels()) + " channels)");
   return m;
@@ -112,14 +111,14 @@ std::string encodeLabelsPng(const GridAssets& grid) {
   checkGeometryForLayers(grid);
   std::array<const LabelInfo*, 256> lut{};
   for (const auto& l : grid.labels.all()) lut[l.id] = &l;
-  cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_8UC3);
-  auto* px = m.ptr<cv::Vec3b>(0);
+  Image m(grid.geometry.i_max, grid.geometry.j_max, 3, ImageDepth::u8);
+  std::uint8_t* px = m.ptr(0);
   for (std::size_t k = 0; k < grid.label.size(); ++k) {
     const LabelInfo* l = lut[grid.label[k]];
     if (!l)
       throw std::invalid_argument("cell " + cellText(grid.geometry, k) + " has label id " +
                                   std::to_string(int(grid.label[k])) + ", which is not in the label table");
-    px[k] = cv::Vec3b(l->color[2], l->color[1], l->color[0]);  // BGR Mat -> RGB file
+    px[3 * k] = l->color[2], px[3 * k + 1] = l->color[1], px[3 * k + 2] = l->color[0];  // BGR -> RGB file
   }
   // Level 6: label images are mostly long runs; higher levels gain little.
   return encode(m, "labels.png");
@@ -135,17 +134,17 @@ std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometr
   if (info.bit_depth != 8)
     throw InputError(source, "is a " + std::to_string(info.bit_depth) + "-bit PNG; expected 8-bit RGB");
   if (info.has_trns) throw InputError(source, "has a transparency (tRNS) chunk; expected plain 8-bit RGB");
-  const cv::Mat m = decode(bytes, source, false);
-  if (m.type() != CV_8UC3 || m.rows != g.i_max || m.cols != g.j_max)
+  const Image m = decode(bytes, source, false);
+  if (m.depth() != ImageDepth::u8 || m.channels() != 3 || m.rows != g.i_max || m.cols != g.j_max)
     throw InputError(source, "decodes to an unexpected image (" + std::to_string(m.channels()) + " channels)");
 
   std::vector<LabelId> out(g.cells());
-  const auto* px = m.ptr<cv::Vec3b>(0);
+  const std::uint8_t* px = m.ptr(0);
   std::size_t unknown = 0, first = 0;
   Rgb last_rgb{};
   const LabelInfo* last = nullptr;  // label images are mostly runs: cache the last hit
   for (std::size_t k = 0; k < out.size(); ++k) {
-    const Rgb rgb{px[k][2], px[k][1], px[k][0]};
+    const Rgb rgb{px[3 * k + 2], px[3 * k + 1], px[3 * k]};
     if (!last || rgb != last_rgb) {
       last = labels.findColor(rgb);
       last_rgb = rgb;
@@ -157,7 +156,7 @@ std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometr
     out[k] = last->id;
   }
   if (unknown > 0) {
-    const Rgb c{px[first][2], px[first][1], px[first][0]};
+    const Rgb c{px[3 * first + 2], px[3 * first + 1], px[3 * first]};
     throw InputError(source, std::to_string(unknown) + (unknown == 1 ? " pixel has" : " pixels have") +
                                  " a colour that is no label's; first at " + cellText(g, first) + ": RGB " +
                                  rgbText(c));
@@ -167,24 +166,26 @@ std::vector<LabelId> decodeLabelsPng(const std::string& bytes, const GridGeometr
 
 std::string encodeRadiusTiff(const GridAssets& grid) {
   checkGeometryForLayers(grid);
-  const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC1, const_cast<float*>(grid.radius.data()));
+  Image m(grid.geometry.i_max, grid.geometry.j_max, 1, ImageDepth::f32);
+  std::copy(grid.radius.begin(), grid.radius.end(), m.ptr<float>());
   return encode(m, "radius.tiff");
 }
 
 std::string encodeNormalsTiff(const GridAssets& grid) {
   checkGeometryForLayers(grid);
-  const cv::Mat m(grid.geometry.i_max, grid.geometry.j_max, CV_32FC3, const_cast<float*>(grid.normal.data()));
+  Image m(grid.geometry.i_max, grid.geometry.j_max, 3, ImageDepth::f32);
+  std::copy(grid.normal.begin(), grid.normal.end(), m.ptr<float>());
   return encode(m, "normals.tiff");
 }
 
 std::vector<float> decodeRadiusTiff(const std::string& bytes, const GridGeometry& g, const std::string& source) {
-  const cv::Mat m = decodeFloatTiff(bytes, g, 1, source);
+  const Image m = decodeFloatTiff(bytes, g, 1, source);
   const float* p = m.ptr<float>(0);
   return std::vector<float>(p, p + g.cells());
 }
 
 std::vector<float> decodeNormalsTiff(const std::string& bytes, const GridGeometry& g, const std::string& source) {
-  const cv::Mat m = decodeFloatTiff(bytes, g, 3, source);
+  const Image m = decodeFloatTiff(bytes, g, 3, source);
   const float* p = m.ptr<float>(0);
   return std::vector<float>(p, p + 3 * g.cells());
 }

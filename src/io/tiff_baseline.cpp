@@ -57,7 +57,7 @@ bool allEqual(const Bytes& b, const Entry& e, std::uint32_t count, std::uint32_t
 
 }  // namespace
 
-bool decodeBaseline(const std::string& bytes, cv::Mat& image) {
+bool decodeBaseline(const std::string& bytes, Image& image) {
   const Bytes b{bytes};
   if (!b.has(0, 8) || bytes.compare(0, 4, "II*\0", 4) != 0) return false;
   const std::uint64_t ifd = b.u32(4);
@@ -91,7 +91,7 @@ bool decodeBaseline(const std::string& bytes, cv::Mat& image) {
   const std::uint32_t strips = (h + rps - 1) / rps;
   if (e[5].count != strips || e[8].count != strips) return false;
   const std::uint64_t row_bytes = std::uint64_t(w) * spp * 4;
-  image.create(int(h), int(w), CV_MAKETYPE(CV_32F, int(spp)));
+  image.create(int(h), int(w), int(spp), ImageDepth::f32);
   for (std::uint32_t s = 0; s < strips; ++s) {
     std::uint32_t off = 0, count = 0;
     const std::uint32_t rows = std::min(rps, h - s * rps);

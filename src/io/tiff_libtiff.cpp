@@ -84,8 +84,8 @@ struct TiffHandlers {
 
 }  // namespace
 
-std::string encodeLibtiff(const cv::Mat& image) {
-  if (image.depth() != CV_32F || (image.channels() != 1 && image.channels() != 3) || image.empty())
+std::string encodeLibtiff(const Image& image) {
+  if (image.depth() != ImageDepth::f32 || (image.channels() != 1 && image.channels() != 3) || image.empty())
     throw ImageCodecError("float TIFF encoding needs a 1- or 3-channel 32-bit float image");
   const TiffHandlers handlers;
   std::string out;
@@ -125,7 +125,7 @@ std::string encodeLibtiff(const cv::Mat& image) {
   return out;
 }
 
-cv::Mat decodeLibtiff(const std::string& bytes) {
+Image decodeLibtiff(const std::string& bytes) {
   const TiffHandlers handlers;
   TiffMemory mem;
   mem.in = &bytes;
@@ -148,7 +148,7 @@ cv::Mat decodeLibtiff(const std::string& bytes) {
     TIFFClose(tif);
     throw ImageCodecError(std::string("libtiff error: ") + problem);
   }
-  cv::Mat m(int(h), int(w), CV_MAKETYPE(CV_32F, spp));
+  Image m(int(h), int(w), int(spp), ImageDepth::f32);
   bool ok = true;
   if (TIFFIsTiled(tif)) {
     std::uint32_t tw = 0, th = 0;

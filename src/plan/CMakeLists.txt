@@ -25,3 +25,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(climbcover_plan
   PUBLIC climbcover_core
   PRIVATE Threads::Threads)
+# Linked into the imaging plugin too (its figures draw plans): position-
+# independent, without semantic interposition so that the compiler still
+# inlines across the planner's own functions as in the binary.
+set_target_properties(climbcover_plan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(climbcover_plan PRIVATE -fno-semantic-interposition)

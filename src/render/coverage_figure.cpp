@@ -1,5 +1,7 @@
 #include "climbcover/render/coverage_figure.hpp"
 
+#include "climbcover/render/png.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -104,6 +106,18 @@ Figure coverage3dFigure(const GridAssets& a, const skin::SkinSamples& skin,
   scene.source = "grid cells, unscanned skin samples in red";
   const auto t = title(report, "Unscanned skin in red");
   return view3dFigure(scene, labels, a.frame, t[0]);
+}
+
+std::vector<RenderedFile> coverageFigureFiles(const GridAssets& assets, const skin::SkinSamples& skin,
+                                              const std::vector<std::uint16_t>& passes,
+                                              const skin::CoverageReport& report) {
+  std::vector<RenderedFile> out;
+  for (const char* name : {"coverage", "coverage3d"}) {
+    const Figure fig = std::string(name) == "coverage" ? coverageFigure(assets, skin, passes, report)
+                                                       : coverage3dFigure(assets, skin, passes, report);
+    out.push_back({name, encodePng(fig.image), fig.image.cols, fig.image.rows});
+  }
+  return out;
 }
 
 }  // namespace climbcover::render

@@ -60,12 +60,6 @@ Figure make(const std::string& name, const RenderInput& in) {
 
 }  // namespace
 
-const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {"radius", "labels", "areas",     "normals", "normals3d",
-                                                 "view3d", "plan",   "plan-none", "track"};
-  return names;
-}
-
 std::vector<std::string> availableFigures(const RenderInput& in) {
   std::vector<std::string> out = {"radius", "labels"};
   if (in.plan || in.areas_plan) out.push_back("areas");

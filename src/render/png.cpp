@@ -1,6 +1,7 @@
 #include "climbcover/render/png.hpp"
 
 #include "climbcover/io/image_codec.hpp"
+#include "climbcover/io/image_cv.hpp"
 #include <stdexcept>
 #include <vector>
 
@@ -10,7 +11,7 @@ std::string encodePng(const cv::Mat& image) {
   // Level 6 and the default strategy: zlib is deterministic for fixed
   // parameters, and no time or text chunk is written.
   try {
-    return io::encodePng(image, 6);
+    return io::encodePng(io::toImage(image), 6);
   } catch (const io::ImageCodecError& e) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
   }

@@ -13,3 +13,6 @@ add_library(climbcover_track STATIC
 target_link_libraries(climbcover_track
   PUBLIC climbcover_plan
   PRIVATE nlohmann_json::nlohmann_json)
+# Linked into the imaging plugin too (io/imaging_plugin.hpp).
+set_target_properties(climbcover_track PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(climbcover_track PRIVATE -fno-semantic-interposition)

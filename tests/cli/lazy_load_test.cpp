@@ -4,7 +4,9 @@
 // real binary: CLIMBCOVER_MAPS_OUT makes it copy /proc/self/maps on exit.
 // Issue 15 again: assimp, yaml-cpp/RE2 and CGAL's GMP only for the commands
 // that read a mesh or a rules file (mesh/mesh_plugin.hpp), tinygltf only for
-// those that write a glTF (export/gltf_plugin.hpp).
+// those that write a glTF (export/gltf_plugin.hpp); OpenCV (core, imgproc
+// and their TBB, BLAS, LAPACK, X11...) only for those that draw
+// (io/imaging_plugin.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -176,13 +178,65 @@ TEST_F(LazyLoad, MissingMeshOrGltfPluginIsOneLineExitOne) {
   EXPECT_EQ(climbcover::test::lines(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("climbcover-mesh.so"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  // plan draws plan.png: the imaging plugin alone beside it.
+  const fs::path only_imaging = dir() / "only-imaging-plugin";
+  fs::create_directories(only_imaging);
+  fs::create_symlink(fs::path(CLIMBCOVER_EXE).parent_path() / "climbcover-imaging.so",
+                     only_imaging / "climbcover-imaging.so");
   const std::string plan = (dir() / "plan-np").string();
-  ASSERT_EQ(climbcover::test::run(env + " plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
+  ASSERT_EQ(climbcover::test::run("--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + only_imaging.string() + " " +
+                                  CLIMBCOVER_EXE + " plan -q --delta-j 1 " + assets() + " -o " + plan)
+                .status,
+            0);
   const ShellResult g = climbcover::test::run(env + " export " + plan + " --gltf " + (dir() / "np.glb").string());
   EXPECT_EQ(g.status, 1) << g.err;
   EXPECT_EQ(climbcover::test::lines(g.err), 1u) << g.err;
   EXPECT_NE(g.err.find("climbcover-gltf.so"), std::string::npos) << g.err;
   EXPECT_FALSE(fs::exists(dir() / "np.glb"));
+}
+
+// OpenCV and what Debian's build of it maps: none of it without drawing.
+const char* const kOpenCvLibs[] = {"climbcover-imaging.so", "libopencv", "libtbb", "libblas", "liblapack",
+                                   "libgfortran", "libX11", "libGLX"};
+
+TEST_F(LazyLoad, CommandsThatDrawNothingMapNoOpenCv) {
+  const std::string plan = (dir() / "plan-nocv").string();
+  ASSERT_EQ(climbcover::test::run("plan -q --delta-j 1 " + assets() + " -o " + plan).status, 0);
+  for (const std::string& c : {std::string("--version"), "info " + assets(), "track -q " + plan,
+                               "export " + plan + " --gltf " + (dir() / "nocv.glb").string()}) {
+    const std::string m = mapsOf(c);
+    ASSERT_TRUE(maps(m, "libc.so")) << c;
+    for (const char* lib : kOpenCvLibs) EXPECT_FALSE(maps(m, lib)) << c << " maps " << lib;
+  }
+}
+
+TEST_F(LazyLoad, DrawingCommandsMapOpenCvThroughThePlugin) {
+  // The oracles that the check above can fail: plan draws plan.png, labels
+  // export the legend.
+  const std::string plan = mapsOf("plan -q --delta-j 1 " + assets() + " -o " + (dir() / "plan-cv").string());
+  const std::string labels = mapsOf("labels export " + assets() + " -o " + (dir() / "cv.png").string());
+  for (const std::string* m : {&plan, &labels}) {
+    EXPECT_TRUE(maps(*m, "climbcover-imaging.so"));
+    EXPECT_TRUE(maps(*m, "libopencv_imgproc"));
+    EXPECT_FALSE(maps(*m, "libopencv_imgcodecs"));
+  }
+}
+
+TEST_F(LazyLoad, MissingImagingPluginIsOneLineExitOne) {
+  const fs::path empty = dir() / "no-plugins";
+  fs::create_directories(empty);
+  const std::string env = "--version >/dev/null; CLIMBCOVER_PLUGIN_DIR=" + empty.string() + " " + CLIMBCOVER_EXE;
+  const fs::path out = dir() / "plan-noimaging";
+  for (const std::string& c : {"plan -q --delta-j 1 " + assets() + " -o " + out.string(),
+                               "labels export " + assets() + " -o " + (dir() / "noimaging.png").string()}) {
+    const ShellResult r = climbcover::test::run(env + " " + c);
+    EXPECT_EQ(r.status, 1) << c << "\n" << r.err;
+    EXPECT_EQ(climbcover::test::lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("climbcover-imaging.so"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir() / "noimaging.png"));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ climbcover_test(test_export
     plan_png_test.cpp
     write_plan_test.cpp
     plan_folder_test.cpp
-  LIBS climbcover_export opencv_imgcodecs)
+  LIBS climbcover_export climbcover_plan_png opencv_imgcodecs)
 target_include_directories(test_export PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan)
 
 # The export scene and its writers (glTF read back by assimp; the bag

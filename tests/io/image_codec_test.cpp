@@ -19,11 +19,30 @@
 #include <string>
 #include <vector>
 
+#include "climbcover/io/image_cv.hpp"
 #include "tiff_codec.hpp"
 
 namespace io = climbcover::io;
 
 namespace {
+
+// The codecs take io::Image; these compare through cv::Mat (image_cv.hpp).
+namespace mat {
+std::string encodePng(const cv::Mat& m, int level = 6, io::PngFilters f = io::PngFilters::adaptive) {
+  return io::encodePng(io::toImage(m), level, f);
+}
+cv::Mat decodePng(const std::string& b) { return io::toMat(io::decodePng(b)); }
+std::string encodeFloatTiff(const cv::Mat& m) { return io::encodeFloatTiff(io::toImage(m)); }
+cv::Mat decodeFloatTiff(const std::string& b) { return io::toMat(io::decodeFloatTiff(b)); }
+std::string encodeLibtiff(const cv::Mat& m) { return io::tiff::encodeLibtiff(io::toImage(m)); }
+cv::Mat decodeLibtiff(const std::string& b) { return io::toMat(io::tiff::decodeLibtiff(b)); }
+bool decodeBaseline(const std::string& b, cv::Mat& m) {
+  io::Image image;
+  const bool ok = io::tiff::decodeBaseline(b, image);
+  m = ok ? io::toMat(image) : cv::Mat();
+  return ok;
+}
+}  // namespace mat
 
 std::string cvEncode(const char* ext, const cv::Mat& m, const std::vector<int>& params) {
   std::vector<uchar> buf;
@@ -57,9 +76,9 @@ TEST(ImageCodecPng, WritesOpenCvsBytesForEveryChannelCountAndSize) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4})
     for (const cv::Size size : {cv::Size(1, 1), cv::Size(15, 7), cv::Size(232, 100), cv::Size(640, 333)}) {
       const cv::Mat m = sample(size.height, size.width, type, rng);
-      EXPECT_EQ(io::encodePng(m, 6), cvEncode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+      EXPECT_EQ(mat::encodePng(m, 6), cvEncode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 6}))
           << "type " << type << " size " << size;
-      EXPECT_EQ(io::encodePng(m, 9), cvEncode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 9}));
+      EXPECT_EQ(mat::encodePng(m, 9), cvEncode(".png", m, {cv::IMWRITE_PNG_COMPRESSION, 9}));
     }
 }
 
@@ -68,7 +87,7 @@ TEST(ImageCodecPng, DecodesAsImreadUnchanged) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4}) {
     const cv::Mat m = sample(37, 53, type, rng);
     const std::string png = cvEncode(".png", m, {});
-    const cv::Mat ours = io::decodePng(png);
+    const cv::Mat ours = mat::decodePng(png);
     EXPECT_TRUE(sameMat(ours, cvDecode(png))) << "type " << type;
     EXPECT_TRUE(sameMat(ours, m)) << "type " << type;
   }
@@ -77,25 +96,25 @@ TEST(ImageCodecPng, DecodesAsImreadUnchanged) {
 TEST(ImageCodecPng, UpFilterKeepsEveryPixel) {
   cv::RNG rng(17);
   const cv::Mat m = sample(998, 1880, CV_8UC3, rng);
-  const std::string up = io::encodePng(m, 3, io::PngFilters::up);
-  EXPECT_NE(up, io::encodePng(m, 6));
-  EXPECT_TRUE(sameMat(io::decodePng(up), m));
+  const std::string up = mat::encodePng(m, 3, io::PngFilters::up);
+  EXPECT_NE(up, mat::encodePng(m, 6));
+  EXPECT_TRUE(sameMat(mat::decodePng(up), m));
   EXPECT_TRUE(sameMat(cvDecode(up), m));
 }
 
 TEST(ImageCodecPng, BrokenDataThrowsLibpngsReasonAndPrintsNothing) {
   cv::RNG rng(18);
-  const std::string png = io::encodePng(sample(40, 40, CV_8UC3, rng), 6);
+  const std::string png = mat::encodePng(sample(40, 40, CV_8UC3, rng), 6);
   ::testing::internal::CaptureStderr();
   for (const std::string& bad : {png.substr(0, png.size() / 2), std::string("not a png at all"), std::string()}) {
     try {
-      io::decodePng(bad);
+      mat::decodePng(bad);
       ADD_FAILURE() << "decoded " << bad.size() << " bytes";
     } catch (const io::ImageCodecError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("libpng error: ", 0), 0u) << e.what();
     }
   }
-  EXPECT_THROW(io::encodePng(cv::Mat(4, 4, CV_32FC1)), io::ImageCodecError);
+  EXPECT_THROW(mat::encodePng(cv::Mat(4, 4, CV_32FC1)), io::ImageCodecError);
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
@@ -107,8 +126,8 @@ TEST(ImageCodecTiff, WritesOpenCvsBytesForOneAndThreeChannels) {
       rng.fill(m, cv::RNG::UNIFORM, -3.0, 3.0);
       m.at<float>(0, 0) = std::numeric_limits<float>::quiet_NaN();
       const std::string cv_bytes = cvEncode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5});
-      EXPECT_EQ(io::encodeFloatTiff(m), cv_bytes) << "type " << type << " size " << size;
-      const cv::Mat ours = io::decodeFloatTiff(cv_bytes);
+      EXPECT_EQ(mat::encodeFloatTiff(m), cv_bytes) << "type " << type << " size " << size;
+      const cv::Mat ours = mat::decodeFloatTiff(cv_bytes);
       EXPECT_TRUE(sameMat(ours, cvDecode(cv_bytes)));
       EXPECT_TRUE(sameMat(ours, m));  // bit for bit, NaN and channel order included
     }
@@ -122,15 +141,15 @@ TEST(ImageCodecTiff, RefusesWhatIsNotAFloatLayer) {
   const std::string tiff16 = cvEncode(".tiff", ints, {});
   cv::Mat four(6, 6, CV_32FC4, cv::Scalar::all(1));
   for (const std::string& bad : {tiff16, std::string("II*\0garbage", 11), std::string(),
-                                 io::encodeFloatTiff(cv::Mat(8, 8, CV_32FC1, cv::Scalar(2))).substr(0, 20)}) {
+                                 mat::encodeFloatTiff(cv::Mat(8, 8, CV_32FC1, cv::Scalar(2))).substr(0, 20)}) {
     try {
-      io::decodeFloatTiff(bad);
+      mat::decodeFloatTiff(bad);
       ADD_FAILURE() << "decoded " << bad.size() << " bytes";
     } catch (const io::ImageCodecError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("libtiff error: ", 0), 0u) << e.what();
     }
   }
-  EXPECT_THROW(io::encodeFloatTiff(four), io::ImageCodecError);
+  EXPECT_THROW(mat::encodeFloatTiff(four), io::ImageCodecError);
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
@@ -201,12 +220,12 @@ TEST(ImageCodecTiff, PlainFilesReadWithoutLibtiffAsLibtiffReadsThem) {
     for (const cv::Size size : {cv::Size(1, 1), cv::Size(9, 5), cv::Size(232, 100), cv::Size(1000, 3),
                                 cv::Size(2049, 2), cv::Size(3, 1000)}) {
       const cv::Mat m = randomFloats(size, type, rng);
-      for (const std::string& bytes : {tiff::encodeLibtiff(m), cvEncode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5})}) {
+      for (const std::string& bytes : {mat::encodeLibtiff(m), cvEncode(".tiff", m, {cv::IMWRITE_TIFF_COMPRESSION, 5})}) {
         cv::Mat plain;
-        ASSERT_TRUE(tiff::decodeBaseline(bytes, plain)) << "type " << type << " size " << size;
-        EXPECT_TRUE(sameMat(plain, tiff::decodeLibtiff(bytes)));
+        ASSERT_TRUE(mat::decodeBaseline(bytes, plain)) << "type " << type << " size " << size;
+        EXPECT_TRUE(sameMat(plain, mat::decodeLibtiff(bytes)));
         EXPECT_TRUE(sameMat(plain, m));
-        EXPECT_TRUE(sameMat(io::decodeFloatTiff(bytes), m));
+        EXPECT_TRUE(sameMat(mat::decodeFloatTiff(bytes), m));
       }
     }
 }
@@ -221,16 +240,16 @@ TEST(ImageCodecTiff, OtherTiffsAreLeftToLibtiff) {
                                  libtiffFile(m, false, false, COMPRESSION_LZW)};
     for (const std::string& f : files) {
       cv::Mat plain;
-      EXPECT_FALSE(tiff::decodeBaseline(f, plain));
+      EXPECT_FALSE(mat::decodeBaseline(f, plain));
       EXPECT_TRUE(plain.empty());
-      EXPECT_TRUE(sameMat(io::decodeFloatTiff(f), m)) << "type " << type;  // through the plugin
+      EXPECT_TRUE(sameMat(mat::decodeFloatTiff(f), m)) << "type " << type;  // through the plugin
     }
     // OpenCV's default for float RGB: SGI LogLuv, which libtiff refuses as
     // a layer, and so the plain reader's way must too, with libtiff's words.
     if (type == CV_32FC3) {
       const std::string logluv = cvEncode(".tiff", m, {});
       cv::Mat plain;
-      EXPECT_FALSE(tiff::decodeBaseline(logluv, plain));
+      EXPECT_FALSE(mat::decodeBaseline(logluv, plain));
       auto message = [&](auto decode) {
         try {
           decode(logluv);
@@ -239,8 +258,8 @@ TEST(ImageCodecTiff, OtherTiffsAreLeftToLibtiff) {
         }
         return std::string("decoded");
       };
-      EXPECT_EQ(message(io::decodeFloatTiff), message(tiff::decodeLibtiff));
-      EXPECT_EQ(message(io::decodeFloatTiff), "libtiff error: not 32-bit float samples");
+      EXPECT_EQ(message(mat::decodeFloatTiff), message(mat::decodeLibtiff));
+      EXPECT_EQ(message(mat::decodeFloatTiff), "libtiff error: not 32-bit float samples");
     }
   }
 }
@@ -252,9 +271,9 @@ TEST(ImageCodecTiff, PlainReaderAcceptsNothingLibtiffReadsOtherwise) {
   cv::RNG rng(23);
   ::testing::internal::CaptureStderr();
   for (int type : {CV_32FC1, CV_32FC3}) {
-    const std::string good = tiff::encodeLibtiff(randomFloats(cv::Size(7, 5), type, rng));
+    const std::string good = mat::encodeLibtiff(randomFloats(cv::Size(7, 5), type, rng));
     cv::Mat plain;
-    for (std::size_t n = 0; n < good.size(); ++n) EXPECT_FALSE(tiff::decodeBaseline(good.substr(0, n), plain)) << n;
+    for (std::size_t n = 0; n < good.size(); ++n) EXPECT_FALSE(mat::decodeBaseline(good.substr(0, n), plain)) << n;
     std::uint32_t ifd = 0;
     std::memcpy(&ifd, good.data() + 4, 4);
     int accepted = 0;
@@ -265,11 +284,11 @@ TEST(ImageCodecTiff, PlainReaderAcceptsNothingLibtiffReadsOtherwise) {
         if (std::uint8_t(bad[at]) == v) continue;
         bad[at] = char(v);
         cv::Mat ours;
-        if (!tiff::decodeBaseline(bad, ours)) continue;
+        if (!mat::decodeBaseline(bad, ours)) continue;
         ++accepted;
         cv::Mat theirs;
         try {
-          theirs = tiff::decodeLibtiff(bad);
+          theirs = mat::decodeLibtiff(bad);
         } catch (const io::ImageCodecError& e) {
           ADD_FAILURE() << "byte " << at << " = " << v << ": libtiff refuses what the plain reader read: " << e.what();
           continue;

@@ -18,4 +18,4 @@ target_link_libraries(bench_plot PRIVATE opencv_core opencv_imgproc opencv_imgco
 
 # Writing the plan folder (issue 15): each file's encoder and writePlan().
 add_executable(bench_write bench_write.cpp)
-target_link_libraries(bench_write PRIVATE climbcover_export climbcover_coverage benchmark::benchmark)
+target_link_libraries(bench_write PRIVATE climbcover_export climbcover_plan_png climbcover_coverage benchmark::benchmark)

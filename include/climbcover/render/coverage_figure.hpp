@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "climbcover/coverage/coverage_json.hpp"
+#include "climbcover/render/figure_set.hpp"
 #include "climbcover/render/map_figure.hpp"
 
 namespace climbcover::render {
@@ -20,5 +21,11 @@ Figure coverageFigure(const GridAssets& assets, const skin::SkinSamples& skin,
                       const std::vector<std::uint16_t>& passes, const skin::CoverageReport& report);
 Figure coverage3dFigure(const GridAssets& assets, const skin::SkinSamples& skin,
                         const std::vector<std::uint16_t>& passes, const skin::CoverageReport& report);
+
+// Both as PNG files, "coverage" and "coverage3d" (what `coverage` writes;
+// the binary calls it through the imaging plugin).
+std::vector<RenderedFile> coverageFigureFiles(const GridAssets& assets, const skin::SkinSamples& skin,
+                                              const std::vector<std::uint16_t>& passes,
+                                              const skin::CoverageReport& report);
 
 }  // namespace climbcover::render
