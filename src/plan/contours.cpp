@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 
 namespace climbcover {
 
@@ -80,6 +81,13 @@ std::vector<std::vector<ContourPoint>> findContoursList(int rows, int cols, cons
     std::int8_t* row = img.data() + y * step;
     int prev = 0;
     for (int x = 1; x <= cols; ++x) {
+      // Most of a row repeats `prev` (one region of a 10 M-cell grid is
+      // called per region): skip it eight cells at a time.
+      const std::uint64_t same = 0x0101010101010101ull * std::uint8_t(prev);
+      for (std::uint64_t word; x + 8 <= cols + 1; x += 8) {
+        std::memcpy(&word, row + x, 8);
+        if (word != same) break;
+      }
       const int p = row[x];
       if (p == prev) continue;
       bool hole;
