@@ -20,6 +20,8 @@ const double kLen[8] = {M_SQRT2, 1.0, M_SQRT2, 1.0, 1.0, M_SQRT2, 1.0, M_SQRT2};
 // (hundreds of units): ConnectionPlanner's 0.002 left it scanning about 15
 // empty buckets per settled cell. The pop order does not depend on it.
 constexpr double kBucketWidth = 0.01;
+// How many entries ahead the flood prefetches a cell's neighbourhood.
+constexpr std::size_t kAhead = 16;
 
 }  // namespace
 
@@ -29,15 +31,11 @@ bool MultiTargetSearch::Worse::operator()(const Node& a, const Node& b) const {
 }
 
 MultiTargetSearch::MultiTargetSearch(const GridGeometry& geometry, const std::vector<std::uint8_t>& free)
-    : geometry_(geometry), width_(std::size_t(geometry.j_max) + 2) {
+    : geometry_(geometry), width_(std::size_t(geometry.j_max) + 2), free_(&free) {
   if (free.size() != geometry.cells()) throw std::invalid_argument("MultiTargetSearch: mask does not match the grid");
   const std::size_t height = std::size_t(geometry.i_max) + 2;
   if (height * width_ >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("MultiTargetSearch: grid too large for 32-bit cell indices");
-  state_.assign(height * width_, CellState{0.0, 0, kBlocked});
-  for (int i = 0; i < geometry.i_max; ++i)
-    for (int j = 0; j < geometry.j_max; ++j)
-      if (free[geometry.index(i, j)]) state_[(std::size_t(i) + 1) * width_ + std::size_t(j) + 1].target = kFree;
   weight_.assign(height, 0.0);
   for (int i = 0; i < geometry.i_max; ++i) weight_[std::size_t(i) + 1] = 1.0 + std::fabs(std::cos(geometry.theta(i)));
   for (int k = 0; k < 8; ++k) offset_[k] = std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width_) + kDj[k];
@@ -46,27 +44,47 @@ MultiTargetSearch::MultiTargetSearch(const GridGeometry& geometry, const std::ve
 
 MultiTargetSearch::~MultiTargetSearch() = default;
 
+// The per-cell state of search(), built on its first call (joinNeighbours
+// does not need it): free or blocked, and the targets.
+void MultiTargetSearch::buildState() {
+  detail::assignLarge(state_, paddedCells(), CellState{0.0, 0, kBlocked});
+  const std::vector<std::uint8_t>& free = *free_;
+  for (int i = 0; i < geometry_.i_max; ++i)
+    for (int j = 0; j < geometry_.j_max; ++j)
+      if (free[geometry_.index(i, j)]) state_[(std::size_t(i) + 1) * width_ + std::size_t(j) + 1].target = kFree;
+  for (std::size_t t = 0; t < cells_.size(); ++t) state_[padded(cells_[t])].target = std::int32_t(t);
+  generation_ = 0;
+}
+
 void MultiTargetSearch::setTargets(const std::vector<CellIndex>& cells, const std::vector<int>& groups) {
   if (cells.size() != groups.size()) throw std::invalid_argument("MultiTargetSearch: one group per target");
-  for (CellState& c : state_)
-    if (c.target >= 0) c.target = kFree;
+  for (std::size_t t = 0; t < cells.size(); ++t) {
+    const CellIndex c = cells[t];
+    if (!geometry_.inside(c.i, c.j) || !(*free_)[geometry_.index(c)] || groups[t] < 0)
+      throw std::invalid_argument("MultiTargetSearch: targets must be free cells with a group");
+  }
+  std::vector<std::uint32_t> at(cells.size());
+  for (std::size_t t = 0; t < cells.size(); ++t) at[t] = padded(cells[t]);
+  std::sort(at.begin(), at.end());
+  if (std::adjacent_find(at.begin(), at.end()) != at.end())
+    throw std::invalid_argument("MultiTargetSearch: two targets on one cell");
+  if (!state_.empty()) {
+    for (CellIndex c : cells_) state_[padded(c)].target = kFree;
+    for (std::size_t t = 0; t < cells.size(); ++t) state_[padded(cells[t])].target = std::int32_t(t);
+  }
+  cells_ = cells;
   groups_ = groups;
   group_size_.clear();
   for (std::size_t t = 0; t < cells.size(); ++t) {
-    const CellIndex c = cells[t];
-    if (!geometry_.inside(c.i, c.j) || state_[padded(c)].target == kBlocked || groups[t] < 0)
-      throw std::invalid_argument("MultiTargetSearch: targets must be free cells with a group");
-    std::int32_t& slot = state_[padded(c)].target;
-    if (slot >= 0) throw std::invalid_argument("MultiTargetSearch: two targets on one cell");
-    slot = std::int32_t(t);
     if (std::size_t(groups[t]) >= group_size_.size()) group_size_.resize(std::size_t(groups[t]) + 1, 0);
     ++group_size_[std::size_t(groups[t])];
   }
 }
 
 void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t groups_wanted, Result& out) {
-  if (!geometry_.inside(source.i, source.j) || state_[padded(source)].target == kBlocked)
+  if (!geometry_.inside(source.i, source.j) || !(*free_)[geometry_.index(source)])
     throw std::invalid_argument("MultiTargetSearch: the source must be a free cell");
+  if (state_.empty()) buildState();
   out.cost.assign(groups_.size(), std::numeric_limits<double>::infinity());
   out.radius = 0;
   out.complete = false;
@@ -129,15 +147,27 @@ void MultiTargetSearch::search(CellIndex source, int own_group, std::size_t grou
 // cache miss each) was most of the flood's time. A blocked cell costs
 // -infinity, so the one test "cheaper than what it has" also skips it; each
 // row's eight step costs, both ways, are taken once (the same products).
-std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
+std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
   constexpr double kUnreached = std::numeric_limits<double>::infinity();
-  detail::assignLarge(cells, state_.size(), FloodCell{-kUnreached, 0.0, -1});
+  const std::size_t height = paddedCells() / width_;
+  // Every record written once, row by row from the mask (a fill first and
+  // then the free cells was two passes over 240 MB at 10 M cells).
+  cells = detail::LargeArray<FloodCell>(paddedCells());
+  const std::vector<std::uint8_t>& free = *free_;
+  const FloodCell blocked{-kUnreached, 0.0, -1}, open{kUnreached, 0.0, -1};
+  for (std::size_t col = 0; col < width_; ++col) cells[col] = blocked, cells[(height - 1) * width_ + col] = blocked;
+  for (int i = 0; i < geometry_.i_max; ++i) {
+    const std::uint8_t* src = &free[geometry_.index(i, 0)];
+    FloodCell* row = &cells[(std::size_t(i) + 1) * width_];
+    row[0] = blocked;
+    for (int j = 0; j < geometry_.j_max; ++j) row[j + 1] = src[j] ? open : blocked;
+    row[width_ - 1] = blocked;
+  }
   struct Entry {
     double g;
     std::uint32_t idx;
     std::int32_t row;
   };
-  const std::size_t height = state_.size() / width_;
   // Per padded row r and direction k: the step r -> r + kDi[k] (it enters
   // the neighbour's row) and the step back (it enters row r).
   std::vector<std::array<double, 8>> enter(height), leave(height);
@@ -147,21 +177,32 @@ std::size_t MultiTargetSearch::flood(std::vector<FloodCell>& cells) {
       leave[r][std::size_t(k)] = weight_[r] * kLen[k];
     }
   std::vector<Entry> ring[4];
-  std::size_t pending = 0;
-  for (std::size_t k = 0; k < state_.size(); ++k) {
-    const std::int32_t t = state_[k].target;
-    if (t == kBlocked) continue;
-    cells[k].g = kUnreached;
-    if (t < 0) continue;
+  // The sources in cell order (ties in a bucket go by push order).
+  std::vector<std::uint32_t> at(cells_.size());
+  for (std::size_t t = 0; t < cells_.size(); ++t) at[t] = padded(cells_[t]);
+  std::vector<std::uint32_t> by_cell(cells_.size());
+  for (std::size_t t = 0; t < by_cell.size(); ++t) by_cell[t] = std::uint32_t(t);
+  std::sort(by_cell.begin(), by_cell.end(), [&](std::uint32_t x, std::uint32_t y) { return at[x] < at[y]; });
+  for (std::uint32_t t : by_cell) {
+    const std::uint32_t k = at[t];
     cells[k].g = 0;
-    cells[k].label = t;
-    ring[0].push_back({0.0, std::uint32_t(k), std::int32_t(k / width_)});
-    ++pending;
+    cells[k].label = std::int32_t(t);
+    ring[0].push_back({0.0, k, std::int32_t(k / width_)});
   }
+  std::size_t pending = ring[0].size();
   std::size_t expanded = 0;
   for (std::size_t bucket = 0; pending > 0; ++bucket) {
     std::vector<Entry>& here = ring[bucket & 3];
     for (std::size_t q = 0; q < here.size(); ++q) {
+      if (q + kAhead < here.size()) {
+        // The neighbourhood of a cell kAhead pops on: the flood jumps about
+        // a 240 MB array (10 M cells), one cache miss per row otherwise.
+        const FloodCell* c = &cells[here[q + kAhead].idx];
+        for (const std::ptrdiff_t r : {-std::ptrdiff_t(width_), std::ptrdiff_t(0), std::ptrdiff_t(width_)}) {
+          __builtin_prefetch(c + r - 1, 1);
+          __builtin_prefetch(c + r + 1, 1);
+        }
+      }
       const Entry e = here[q];
       const FloodCell from = cells[e.idx];
       if (e.g > from.g) continue;  // stale
@@ -219,9 +260,9 @@ void forEachJoin(const Cells& cells, std::size_t height, std::size_t width, cons
 std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
   const std::size_t t = groups_.size();
   pairs.assign(t * t, std::numeric_limits<double>::infinity());
-  std::vector<FloodCell> cells;
+  detail::LargeArray<FloodCell> cells;
   const std::size_t expanded = flood(cells);
-  forEachJoin(cells, state_.size() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+  forEachJoin(cells, paddedCells() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
     double& slot = pairs[std::size_t(a) * t + std::size_t(b)];
     if (c < slot) slot = c;
   });
@@ -230,12 +271,12 @@ std::size_t MultiTargetSearch::joinNeighbours(std::vector<double>& pairs) {
 
 std::size_t MultiTargetSearch::joinNeighbours(std::vector<Join>& joins) {
   joins.clear();
-  std::vector<FloodCell> cells;
+  detail::LargeArray<FloodCell> cells;
   const std::size_t expanded = flood(cells);
   // Per target, its joins so far: a target has a handful of neighbours, so
   // a linear scan finds the pair.
   std::vector<std::vector<Join>> from(groups_.size());
-  forEachJoin(cells, state_.size() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
+  forEachJoin(cells, paddedCells() / width_, width_, weight_, [&](std::int32_t a, std::int32_t b, double c) {
     std::vector<Join>& list = from[std::size_t(a)];
     auto it = std::find_if(list.begin(), list.end(), [b](const Join& j) { return j.to == b; });
     if (it == list.end())

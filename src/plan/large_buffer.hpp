@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <type_traits>
 #include <vector>
 
 #include "climbcover/core/huge_pages.hpp"
@@ -58,6 +59,32 @@ class LazyZeroArray {
   }
   T& operator[](std::size_t k) { return p_.get()[k]; }
   const T& operator[](std::size_t k) const { return p_.get()[k]; }
+  std::size_t size() const { return n_; }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::size_t n_ = 0;
+  std::unique_ptr<T, Free> p_;
+};
+
+// An array of trivial T left uninitialised, advised before it is first
+// touched: for a per-cell record that its user writes in full in one pass,
+// where a value fill first would write the whole array twice.
+template <class T>
+class LargeArray {
+ public:
+  LargeArray() = default;
+  explicit LargeArray(std::size_t n) : n_(n), p_(static_cast<T*>(std::malloc(n == 0 ? 1 : n * sizeof(T)))) {
+    static_assert(std::is_trivially_copyable<T>::value && std::is_trivially_destructible<T>::value,
+                  "LargeArray holds trivial records only");
+    if (!p_) throw std::bad_alloc();
+    adviseHugePages(p_.get(), n * sizeof(T));
+  }
+  T& operator[](std::size_t k) { return p_.get()[k]; }
+  const T& operator[](std::size_t k) const { return p_.get()[k]; }
+  T* data() { return p_.get(); }
   std::size_t size() const { return n_; }
 
  private:

@@ -143,3 +143,41 @@ TEST(MultiTargetSearch, JoinedNeighboursAreRealPathsThatConnectEachRegion) {
   EXPECT_GT(joined, 100u);
   EXPECT_GT(exact, joined / 2) << exact << " of " << joined << " joined pairs exact";
 }
+
+TEST(MultiTargetSearch, NewTargetsAfterASearchAnswerAsAFreshSearch) {
+  // The per-cell state is built on the first search and then kept: targets
+  // set again afterwards (and the flood, which does not use that state)
+  // must answer exactly as a search made for them alone.
+  std::size_t checked = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const RandomTargets x = randomTargets(seed, 30);
+    if (x.cells.size() < 2) continue;
+    // Other targets on the same grid: every second free cell from the 20th on.
+    RandomTargets y;
+    for (int i = 0; i < x.t.geometry.i_max; ++i)
+      for (int j = 0; j < x.t.geometry.j_max; ++j)
+        if (x.t.isFree(i, j) && (i * 7 + j * 3 + int(seed)) % 23 == 0) y.cells.push_back({i, j});
+    for (std::size_t k = 0; k < y.cells.size(); ++k) y.groups.push_back(int(k % 5));
+    if (y.cells.size() < 2) continue;
+    MultiTargetSearch reused(x.t.geometry, x.t.free), fresh(x.t.geometry, x.t.free);
+    reused.setTargets(x.cells, x.groups);
+    MultiTargetSearch::Result a, b;
+    reused.search(x.cells[0], x.groups[0], 0, a);
+    reused.setTargets(y.cells, y.groups);
+    fresh.setTargets(y.cells, y.groups);
+    for (std::size_t s = 0; s < y.cells.size(); s += 7) {
+      reused.search(y.cells[s], y.groups[s], 0, a);
+      fresh.search(y.cells[s], y.groups[s], 0, b);
+      EXPECT_EQ(a.cost, b.cost) << "seed " << seed;
+      EXPECT_EQ(a.expanded, b.expanded);
+    }
+    std::vector<double> pa, pb;
+    reused.joinNeighbours(pa);
+    MultiTargetSearch flood_only(x.t.geometry, x.t.free);
+    flood_only.setTargets(y.cells, y.groups);
+    flood_only.joinNeighbours(pb);
+    EXPECT_EQ(pa, pb) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4u);
+}

@@ -24,13 +24,18 @@
 namespace climbcover::detail {
 template <class Node, class Worse>
 class BucketQueue;
+template <class T>
+class LargeArray;
 }  // namespace climbcover::detail
 
 namespace climbcover {
 
 class MultiTargetSearch {
  public:
-  // `free` is row-major over `geometry` (nonzero = the robot may go there).
+  // `free` is row-major over `geometry` (nonzero = the robot may go there);
+  // it is read, not copied, so it must outlive the search. Nothing per cell
+  // is built here: search() builds its state on first use, joinNeighbours
+  // its own flood record (on 10 M cells each is a 160-240 MB first touch).
   MultiTargetSearch(const GridGeometry& geometry, const std::vector<std::uint8_t>& free);
   ~MultiTargetSearch();
   MultiTargetSearch(const MultiTargetSearch&) = delete;
@@ -90,7 +95,9 @@ class MultiTargetSearch {
     std::int32_t target;  // target index; kFree: free, no target; kBlocked: not free
   };
   static constexpr std::int32_t kFree = -1, kBlocked = -2;
-  std::vector<CellState> state_;
+  std::vector<CellState> state_;  // empty until the first search()
+  const std::vector<std::uint8_t>* free_;
+  std::vector<CellIndex> cells_;  // the targets
   std::vector<int> groups_;
   std::vector<std::uint32_t> group_size_;
   std::uint32_t generation_ = 0;
@@ -103,7 +110,9 @@ class MultiTargetSearch {
     double g, back;  // g: -infinity for a blocked cell
     std::int32_t label;
   };
-  std::size_t flood(std::vector<FloodCell>& cells);
+  std::size_t flood(detail::LargeArray<FloodCell>& cells);
+  void buildState();
+  std::size_t paddedCells() const { return (std::size_t(geometry_.i_max) + 2) * width_; }
   std::uint32_t padded(CellIndex c) const { return std::uint32_t((std::size_t(c.i) + 1) * width_ + std::size_t(c.j) + 1); }
 };
 
