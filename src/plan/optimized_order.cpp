@@ -108,12 +108,12 @@ std::size_t planExactly(TourProblem& p, OrderModel& m, const Tour& tour, Connect
   return fixed;
 }
 
-// `astar` is shared with optimizeOrder's exact pairs: each planner's state
-// array is a fresh allocation, and its first touch (page faults) cost about
-// as much as the searches on a paper-size grid.
+// `astar` is made here and shared with optimizeOrder's exact pairs: each
+// planner's state array is a fresh allocation, and its first touch (page
+// faults) cost about as much as the searches on a paper-size grid.
 OrderModel buildModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                       const Traversability& grids, int region, const std::optional<CellIndex>& start,
-                      const OrderSettings& settings, ConnectionPlanner& astar, PathStore& store) {
+                      const OrderSettings& settings, std::optional<ConnectionPlanner>& astar, PathStore& store) {
   OrderModel m;
   // Clusters: each area's segments of the region, in ascending j. An area
   // whose segments leave the region and come back (not seen, but cheap to
@@ -151,6 +151,67 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
   }
   p.portals = m.cells.size();
 
+  // The matrix. For the tests' oracle, one full search per corner: every
+  // pair exact. Otherwise one search in all (joinNeighbours): neighbouring
+  // corners joined by real paths, every other pair, for the solver, the
+  // cheapest chain of those through other corners (Floyd-Warshall), so never
+  // below the exact cost and consistent with the rest. The bound matrix
+  // holds a lower bound per pair: the exact cost where known, else the A*'s
+  // admissible row bound (every row between entered once at its weight).
+  const std::size_t pp = p.portals * p.portals;
+  p.cost.assign(pp, kNoEdge);
+  m.exact.assign(pp, 0);
+  m.bound.assign(pp, 0.0);
+  {  // the search and its flood record freed before the A* planner is made
+    MultiTargetSearch search(grids.geometry, grids.free);
+    search.setTargets(m.cells, portal_cluster);
+    MultiTargetSearch::Result r;
+    if (settings.exact_matrix) {
+      for (std::size_t a = 0; a < p.portals; ++a) {
+        search.search(m.cells[a], portal_cluster[a], 0, r);
+        ++m.stats.searches;
+        m.stats.expanded += r.expanded;
+        for (std::size_t b = 0; b < p.portals; ++b) {
+          if (r.cost[b] == kNoEdge) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
+          p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[b];
+          m.exact[a * p.portals + b] = 1;
+        }
+      }
+    } else {
+      m.stats.expanded += search.joinNeighbours(p.cost);
+      m.stats.searches += 1;
+      for (std::size_t a = 0; a < p.portals; ++a) p.cost[a * p.portals + a] = 0;
+      closeOver(p.cost, p.portals);
+      std::vector<double> prefix(std::size_t(grids.geometry.i_max) + 1, 0.0);
+      for (int i = 0; i < grids.geometry.i_max; ++i)
+        prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + 1.0 + std::fabs(std::cos(grids.geometry.theta(i)));
+      for (std::size_t a = 0; a < p.portals; ++a)
+        for (std::size_t b = 0; b < p.portals; ++b) {
+          const CellIndex x = m.cells[a], y = m.cells[b];
+          const double rows = x.i < y.i ? prefix[std::size_t(y.i) + 1] - prefix[std::size_t(x.i) + 1]
+                                        : prefix[std::size_t(x.i)] - prefix[std::size_t(y.i)];
+          const double di = std::abs(x.i - y.i), dj = std::abs(x.j - y.j);
+          m.bound[a * p.portals + b] = a == b ? 0.0 : rows + dj - (2.0 - M_SQRT2) * std::min(di, dj);
+          double& c = p.cost[a * p.portals + b];
+          if (c == kNoEdge)  // joined by nothing: cannot happen within one region; keep the solver finite
+            c = kGuess * (m.bound[a * p.portals + b] + 1.0);
+          m.exact[a * p.portals + b] = a == b ? 1 : kChain;
+        }
+    }
+    if (start) {
+      search.search(*start, -1, 0, r);
+      ++m.stats.searches;
+      m.stats.expanded += r.expanded;
+      p.start_cost = r.cost;
+      for (double x : p.start_cost)
+        if (x == std::numeric_limits<double>::infinity())
+          throw std::logic_error("optimizeOrder: the start cannot reach an area of its region");
+    }
+  }
+  // The A* planner after the flood: its per-cell state then reuses the
+  // memory the flood's record gave back (first touches of fresh memory
+  // were a third of the ordering's time at 10 M cells).
+  astar.emplace(grids.geometry, grids.free);
   // Options and internal costs (A*, as the connections will be drawn).
   std::vector<int> order;
   std::vector<std::uint8_t> rev;
@@ -169,7 +230,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
         double cost = 0;
         const CellIndex from = endOf(segments[std::size_t(order[t])], rev[t]);
         const CellIndex to = beginOf(segments[std::size_t(order[t + 1])], rev[t + 1]);
-        if (!astar.connect(from, to, between, cost))
+        if (!astar->connect(from, to, between, cost))
           throw std::logic_error("optimizeOrder: an area's segments are not connected");
         store.add(from, to, between, cost);
         opt.internal += cost;
@@ -177,61 +238,6 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
     }
   }
 
-  // The matrix. For the tests' oracle, one full search per corner: every
-  // pair exact. Otherwise one search in all (joinNeighbours): neighbouring
-  // corners joined by real paths, every other pair, for the solver, the
-  // cheapest chain of those through other corners (Floyd-Warshall), so never
-  // below the exact cost and consistent with the rest. The bound matrix
-  // holds a lower bound per pair: the exact cost where known, else the A*'s
-  // admissible row bound (every row between entered once at its weight).
-  const std::size_t pp = p.portals * p.portals;
-  p.cost.assign(pp, kNoEdge);
-  m.exact.assign(pp, 0);
-  m.bound.assign(pp, 0.0);
-  MultiTargetSearch search(grids.geometry, grids.free);
-  search.setTargets(m.cells, portal_cluster);
-  MultiTargetSearch::Result r;
-  if (settings.exact_matrix) {
-    for (std::size_t a = 0; a < p.portals; ++a) {
-      search.search(m.cells[a], portal_cluster[a], 0, r);
-      ++m.stats.searches;
-      m.stats.expanded += r.expanded;
-      for (std::size_t b = 0; b < p.portals; ++b) {
-        if (r.cost[b] == kNoEdge) throw std::logic_error("optimizeOrder: two areas of one region are not connected");
-        p.cost[a * p.portals + b] = m.bound[a * p.portals + b] = r.cost[b];
-        m.exact[a * p.portals + b] = 1;
-      }
-    }
-  } else {
-    m.stats.expanded += search.joinNeighbours(p.cost);
-    m.stats.searches += 1;
-    for (std::size_t a = 0; a < p.portals; ++a) p.cost[a * p.portals + a] = 0;
-    closeOver(p.cost, p.portals);
-    std::vector<double> prefix(std::size_t(grids.geometry.i_max) + 1, 0.0);
-    for (int i = 0; i < grids.geometry.i_max; ++i)
-      prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + 1.0 + std::fabs(std::cos(grids.geometry.theta(i)));
-    for (std::size_t a = 0; a < p.portals; ++a)
-      for (std::size_t b = 0; b < p.portals; ++b) {
-        const CellIndex x = m.cells[a], y = m.cells[b];
-        const double rows = x.i < y.i ? prefix[std::size_t(y.i) + 1] - prefix[std::size_t(x.i) + 1]
-                                      : prefix[std::size_t(x.i)] - prefix[std::size_t(y.i)];
-        const double di = std::abs(x.i - y.i), dj = std::abs(x.j - y.j);
-        m.bound[a * p.portals + b] = a == b ? 0.0 : rows + dj - (2.0 - M_SQRT2) * std::min(di, dj);
-        double& c = p.cost[a * p.portals + b];
-        if (c == kNoEdge)  // joined by nothing: cannot happen within one region; keep the solver finite
-          c = kGuess * (m.bound[a * p.portals + b] + 1.0);
-        m.exact[a * p.portals + b] = a == b ? 1 : kChain;
-      }
-  }
-  if (start) {
-    search.search(*start, -1, 0, r);
-    ++m.stats.searches;
-    m.stats.expanded += r.expanded;
-    p.start_cost = r.cost;
-    for (double x : p.start_cost)
-      if (x == std::numeric_limits<double>::infinity())
-        throw std::logic_error("optimizeOrder: the start cannot reach an area of its region");
-  }
   m.stats.clusters = n;
   m.stats.free_start = !start;
   m.stats.portals = p.portals;
@@ -243,7 +249,7 @@ OrderModel buildModel(const std::vector<InspectionSegment>& segments, const Area
 OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                            const Traversability& grids, int region, const std::optional<CellIndex>& start,
                            const OrderSettings& settings) {
-  ConnectionPlanner astar(grids.geometry, grids.free);
+  std::optional<ConnectionPlanner> astar;
   PathStore store;
   return buildModel(segments, areas, grids, region, start, settings, astar, store);
 }
@@ -251,7 +257,7 @@ OrderModel buildOrderModel(const std::vector<InspectionSegment>& segments, const
 OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, const AreaDecomposition& areas,
                              const Traversability& grids, int region, const std::optional<CellIndex>& start,
                              const OrderSettings& settings) {
-  ConnectionPlanner astar(grids.geometry, grids.free);
+  std::optional<ConnectionPlanner> astar;
   PathStore store;
   OrderModel m = buildModel(segments, areas, grids, region, start, settings, astar, store);
   TourProblem& p = m.problem;
@@ -278,7 +284,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
     // Plan exactly every pair the tour uses whose cost is only a guess (a
     // chain is a real path: the exact cost can only make the tour cheaper,
     // so those wait for the last round).
-    const std::size_t fixed = planExactly(p, m, tour, astar, false, store);
+    const std::size_t fixed = planExactly(p, m, tour, *astar, false, store);
     out.stats.exact_pairs += fixed;
     if (fixed == 0) break;
     seed = tour.order;
@@ -286,7 +292,7 @@ OptimizedOrder optimizeOrder(const std::vector<InspectionSegment>& segments, con
   }
   // The chains the final tour uses, exactly: its cost is then that of the
   // connections the planner draws.
-  out.stats.exact_pairs += planExactly(p, m, tour, astar, true, store);
+  out.stats.exact_pairs += planExactly(p, m, tour, *astar, true, store);
   tour.cost = tourCost(p, tour);
   out.stats.cost = tour.cost;
   TourProblem bounds = p;

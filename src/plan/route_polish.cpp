@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <functional>
 #include <type_traits>
 #include <unordered_map>
@@ -26,7 +27,7 @@ class Polisher {
   Polisher(const GridGeometry& g, const std::vector<std::uint8_t>& free, CellIndex start,
            std::vector<InspectionSegment>& segments, std::vector<BorderPass>& passes, std::vector<RunRef>& route,
            const RoutePolishSettings& settings)
-      : g_(g), free_(free), astar_(g, free), start_(start), segments_(segments), passes_(passes), route_(route),
+      : g_(g), free_(free), start_(start), segments_(segments), passes_(passes), route_(route),
         flip_(route.size(), 0), settings_(settings) {}
 
   // A* paths found before the polish: known, and exact.
@@ -36,6 +37,9 @@ class Polisher {
 
   RoutePolishReport run(std::vector<ConnectingSegment>& planned) {
     nearEnds();
+    // After the flood, whose record it then reuses (fresh memory's first
+    // touch costs more than the searches at 10 M cells).
+    astar_.emplace(g_, free_);
     rebuild(0);
     report_.cost_before = total();
     for (; report_.rounds < settings_.max_rounds && !exhausted(); ++report_.rounds) {
@@ -173,7 +177,7 @@ class Polisher {
     if (it != known_.end() && (it->second.exact || it->second.cost <= estimate)) return it->second;
     Path p;
     ++report_.searches;
-    p.exact = astar_.connect(a, b, p.cells, p.cost);
+    p.exact = astar_->connect(a, b, p.cells, p.cost);
     if (!p.exact) p.cost = kNoPath;  // not reachable: never the case within a region
     if (it != known_.end()) return it->second = std::move(p);
     return known_.emplace(key(a, b), std::move(p)).first->second;
@@ -194,8 +198,8 @@ class Polisher {
     Path p;
     p.cost = 0;
     CellIndex here = b;
-    for (auto c = forward.cells.rbegin(); c != forward.cells.rend(); ++c) p.cost += astar_.stepCost(here, *c), here = *c;
-    p.cost += astar_.stepCost(here, a);
+    for (auto c = forward.cells.rbegin(); c != forward.cells.rend(); ++c) p.cost += astar_->stepCost(here, *c), here = *c;
+    p.cost += astar_->stepCost(here, a);
     return known_.emplace(key(b, a), std::move(p)).first->second.cost;
   }
 
@@ -384,7 +388,7 @@ class Polisher {
 
   const GridGeometry& g_;
   const std::vector<std::uint8_t>& free_;
-  ConnectionPlanner astar_;
+  std::optional<ConnectionPlanner> astar_;  // made by run(), after nearEnds()
   CellIndex start_;
   std::vector<InspectionSegment>& segments_;
   std::vector<BorderPass>& passes_;
