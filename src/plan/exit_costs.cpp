@@ -22,6 +22,7 @@ const double kLen[8] = {M_SQRT2, 1.0, M_SQRT2, 1.0, 1.0, M_SQRT2, 1.0, M_SQRT2};
 constexpr double kBucketWidth = 0.01;
 // How many entries ahead the flood prefetches a cell's neighbourhood.
 constexpr std::size_t kAhead = 16;
+constexpr std::size_t kPrefetchCells = std::size_t(1) << 21;
 
 }  // namespace
 
@@ -190,11 +191,14 @@ std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
     ring[0].push_back({0.0, k, std::int32_t(k / width_)});
   }
   std::size_t pending = ring[0].size();
+  // Below a few million cells the record stays in cache: no prefetching.
+  const bool prefetch = paddedCells() >= kPrefetchCells;
   std::size_t expanded = 0;
   for (std::size_t bucket = 0; pending > 0; ++bucket) {
     std::vector<Entry>& here = ring[bucket & 3];
+    const std::size_t ahead = prefetch ? here.size() : 0;
     for (std::size_t q = 0; q < here.size(); ++q) {
-      if (q + kAhead < here.size()) {
+      if (q + kAhead < ahead) {
         // The neighbourhood of a cell kAhead pops on: the flood jumps about
         // a 240 MB array (10 M cells), one cache miss per row otherwise.
         const FloodCell* c = &cells[here[q + kAhead].idx];
