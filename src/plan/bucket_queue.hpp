@@ -61,6 +61,10 @@ class BucketQueue {
     occupied_[b / 64] |= std::uint64_t(1) << (b % 64);
   }
 
+  // The node the next pop gives unless a cheaper one is pushed first (for
+  // prefetching), or nullptr when that is not at hand.
+  const Node* peek() const { return heap_.empty() ? nullptr : &heap_.front(); }
+
   // Removes the minimum into `out`; false when empty.
   bool pop(Node& out) {
     while (heap_.empty()) {

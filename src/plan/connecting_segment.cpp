@@ -25,6 +25,7 @@ constexpr std::uint8_t kNoParent = 255;
 // (0.005 and 0.001 about the same, 0.0002 slower again: more empty buckets).
 // The pop order, hence the path, does not depend on the width.
 constexpr double kBucketWidth = 0.002;
+constexpr std::size_t kPrefetchCells = std::size_t(1) << 21;
 
 }  // namespace
 
@@ -104,6 +105,8 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
   state[source].parent = kNoParent;
   open.push({h0, 0.0, source, from.i + 1});
   bool found = false;
+  // Below a few million cells the state stays in cache: no prefetching.
+  const bool prefetch = state.size() >= kPrefetchCells;
   Node n{};
   while (open.pop(n)) {
     if (n.g > state[n.idx].g) continue;  // stale: a cheaper way was found after this push
@@ -112,6 +115,16 @@ bool ConnectionPlanner::connect(CellIndex from, CellIndex to, std::vector<CellIn
       break;
     }
     ++expanded_;
+    if (prefetch)
+      if (const Node* next = open.peek()) {
+        // The likely next cell's neighbourhood, fetched while this one is
+        // expanded: on 10 M cells each of its rows is a cache miss.
+        const CellState* c = &state[next->idx];
+        for (const std::ptrdiff_t r : {-std::ptrdiff_t(width_), std::ptrdiff_t(0), std::ptrdiff_t(width_)}) {
+          __builtin_prefetch(c + r - 1, 1);
+          __builtin_prefetch(c + r + 1, 1);
+        }
+      }
     const int row = n.row, col = int(n.idx - std::size_t(row) * width_);
     for (int k = 0; k < 8; ++k) {
       const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(n.idx) + offset_[k]);
