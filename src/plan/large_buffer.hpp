@@ -34,15 +34,19 @@ void assignLarge(std::vector<T>& v, std::size_t n, const T& value) {
 // buffers that grow to tens of megabytes inside a search, where the copies
 // and page faults of ordinary vector growth cost as much as the search.
 template <class T>
-void pushLarge(std::vector<T>& v, const T& x) {
-  if (v.size() == v.capacity()) {
-    std::vector<T> bigger;
-    const std::size_t n = std::max<std::size_t>(4096, 2 * v.capacity());
-    bigger.reserve(n);
-    adviseHugePages(bigger.data(), n * sizeof(T));
-    bigger.assign(v.begin(), v.end());
-    v.swap(bigger);
-  }
+[[gnu::noinline]] void growLarge(std::vector<T>& v) {
+  std::vector<T> bigger;
+  const std::size_t n = std::max<std::size_t>(4096, 2 * v.capacity());
+  bigger.reserve(n);
+  adviseHugePages(bigger.data(), n * sizeof(T));
+  bigger.assign(v.begin(), v.end());
+  v.swap(bigger);
+}
+// The growth out of line, so that the common push inlines (the open lists
+// call it per node).
+template <class T>
+inline void pushLarge(std::vector<T>& v, const T& x) {
+  if (v.size() == v.capacity()) growLarge(v);
   v.push_back(x);
 }
 
