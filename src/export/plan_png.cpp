@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include "climbcover/io/image_codec.hpp"
 #include "climbcover/io/image_cv.hpp"
+#include "climbcover/io/png_indexed.hpp"
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <vector>
@@ -36,8 +38,23 @@ struct Mapping {
   }
 };
 
+// Anti-aliased text, its greys rounded to multiples of 4 (white stays
+// white): the figure then holds few enough colours for a palette PNG
+// (png_indexed.hpp), a third of the bytes to deflate. A step of 4 in 255 is
+// below what the eye tells apart on text edges.
 void text(cv::Mat& img, const std::string& s, cv::Point at) {
   cv::putText(img, s, at, kFont, kFontScale, kText, 1, cv::LINE_AA);
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(s, kFont, kFontScale, 1, &baseline);
+  const cv::Rect box = cv::Rect(at.x - 2, at.y - size.height - 2, size.width + 4, size.height + baseline + 4) &
+                       cv::Rect(0, 0, img.cols, img.rows);
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    auto* p = img.ptr<cv::Vec3b>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      cv::Vec3b& c = p[x];
+      if (c[0] == c[1] && c[1] == c[2]) c = cv::Vec3b::all(std::uint8_t(std::min(255, (c[0] + 2) & ~3)));
+    }
+  }
 }
 
 void dashedLine(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& colour, int thickness) {
@@ -209,8 +226,12 @@ std::string planPng(const GridAssets& a, const Plan& p) {
 
   // Level 1 and the `up` filter: 8-9 times faster than OpenCV's level 6 with
   // adaptive filters on this 1880 x 998 figure (level 3: 4-5 times), 32 %
-  // larger (111 kB, not 84; level 3: 105 kB). Every `plan` writes it.
+  // larger (111 kB, not 84; level 3: 105 kB). Every `plan` writes it. As a
+  // palette PNG when it holds at most 256 colours (every plan of the usual
+  // labels): a third of the bytes to filter and deflate.
   try {
+    if (std::optional<std::string> indexed = encodePngIndexed(canvas.data, canvas.step, canvas.cols, canvas.rows, 1))
+      return std::move(*indexed);
     return encodePng(toImage(canvas), 1, PngFilters::up);
   } catch (const ImageCodecError& e) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + e.what());
