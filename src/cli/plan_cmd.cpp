@@ -139,6 +139,8 @@ void runPlan(const PlanOptions& o, const Output& out) {
   // assets alone: taken on a second core while the planner runs.
   io::PlanOutputOptions po;
   po.skin = std::async(std::launch::async, [&a] { return io::expectedCoverageSkin(a.grid); }).share();
+  // So is the guard's skin model of R (issue 17), needed only for a warning.
+  std::future<RadiusGuard> guard_check = std::async(std::launch::async, [&a] { return checkRadius(a.grid); });
   out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
                " cells");
   // The planner names problems of the grid itself "assets"; the user needs
@@ -155,7 +157,7 @@ void runPlan(const PlanOptions& o, const Output& out) {
   reportUnreachable(a.grid.geometry, p);
   // Full coverage of a surface with a wing in it is no full coverage of the
   // fuselage: say so whatever the assets' history (issue 17's guard).
-  const RadiusGuard guard = checkRadius(a.grid);
+  const RadiusGuard guard = guard_check.get();
   if (!guard.ok())
     std::fprintf(stderr, "warning: %s: %s; the coverage reported is of that surface, not of the fuselage skin\n",
                  o.assets.c_str(), guard.warning().c_str());
