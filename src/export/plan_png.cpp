@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include "climbcover/io/image_codec.hpp"
 #include "climbcover/io/image_cv.hpp"
@@ -167,9 +168,23 @@ std::string planPng(const GridAssets& a, const Plan& p) {
 
   for (std::size_t n = 0; n < lines.size(); ++n) text(canvas, lines[n], {kMargin, kMargin + 12 + int(n) * kLegendRow});
 
-  cv::Mat labels = labelImage(a, p), scaled;
-  cv::resize(labels, scaled, cv::Size(m.width, m.height), 0, 0, cv::INTER_NEAREST);
-  scaled.copyTo(canvas(cv::Rect(m.x0, m.y0, m.width, m.height)));
+  const cv::Mat labels = labelImage(a, p);
+  cv::Mat map = canvas(cv::Rect(m.x0, m.y0, m.width, m.height));
+  if (m.scale >= 1) {
+    // Whole pixels a cell: each cell row widened once, then copied to the
+    // rows below it (a third of cv::resize's cost on the demo's figure).
+    const int s = int(m.scale);
+    for (int i = 0; i < labels.rows; ++i) {
+      const cv::Vec3b* src = labels.ptr<cv::Vec3b>(i);
+      cv::Vec3b* first = map.ptr<cv::Vec3b>(i * s);
+      for (int x = 0; x < m.width; ++x) first[x] = src[x / s];
+      for (int k = 1; k < s; ++k) std::memcpy(map.ptr(i * s + k), first, std::size_t(m.width) * 3);
+    }
+  } else {
+    cv::Mat scaled;
+    cv::resize(labels, scaled, cv::Size(m.width, m.height), 0, 0, cv::INTER_NEAREST);
+    scaled.copyTo(map);
+  }
 
   const int thick = std::max(1, int(m.scale / 3));
   for (const ConnectingSegment& c : p.connections) {

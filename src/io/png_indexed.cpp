@@ -77,10 +77,19 @@ std::optional<std::string> encodePngIndexed(const std::uint8_t* bgr, std::size_t
       std::memset(f + 1, 0, w);
       continue;
     }
-    // Runs of one colour are most of a figure: look each run up once.
+    // Runs of one colour are most of a figure: look each run up once. And
+    // most of a row that differs from the one above does not: blocks of 16
+    // pixels equal to the block above take its indices.
+    constexpr std::size_t kBlock = 16;
     std::uint32_t last = 0xffffffffu;
     int last_index = 0;
     for (std::size_t x = 0; x < w; ++x, p += 3) {
+      if (y > 0 && x % kBlock == 0 && x + kBlock <= w && std::memcmp(p, p - stride, 3 * kBlock) == 0) {
+        std::memcpy(&cur[x], &prev[x], kBlock);
+        x += kBlock - 1;
+        p += 3 * (kBlock - 1);
+        continue;
+      }
       // Four bytes read at once, the fourth (the next pixel's) masked off;
       // the row's last pixel byte by byte, as it may end the buffer.
       static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the load below assumes a little-endian host");
