@@ -115,9 +115,9 @@ TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
   for (int level : {0, 6, 9}) EXPECT_TRUE(sameMat(io::toMat(io::decodePng(*encode(m, level))), m)) << level;
   // Not the pixels of another image: one pixel changed changes the file.
   cv::Mat other = m.clone();
-  other.at<cv::Vec3b>(25, 35) = other.at<cv::Vec3b>(0, 0) == other.at<cv::Vec3b>(25, 35) ? other.at<cv::Vec3b>(49, 69)
-                                                                                         : other.at<cv::Vec3b>(0, 0);
-  if (other.at<cv::Vec3b>(25, 35) != m.at<cv::Vec3b>(25, 35)) EXPECT_NE(*encode(other), *encode(m));
+  other.at<cv::Vec3b>(25, 35)[0] ^= 1;
+  EXPECT_NE(*encode(other), *encode(m));
+  EXPECT_TRUE(sameMat(io::decodePng(*encode(other)), other));
 }
 
 TEST(PngIndexed, RefusesAnEmptyImage) {
