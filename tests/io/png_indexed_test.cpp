@@ -117,7 +117,7 @@ TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
   cv::Mat other = m.clone();
   other.at<cv::Vec3b>(25, 35)[0] ^= 1;
   EXPECT_NE(*encode(other), *encode(m));
-  EXPECT_TRUE(sameMat(io::decodePng(*encode(other)), other));
+  EXPECT_TRUE(sameMat(io::toMat(io::decodePng(*encode(other))), other));
 }
 
 TEST(PngIndexed, RefusesAnEmptyImage) {
