@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "climbcover/io/assets_io.hpp"
+#include "climbcover/io/imaging_plugin.hpp"
 #include "climbcover/io/label_image.hpp"
 
 namespace climbcover::cli {
@@ -18,6 +19,8 @@ struct LabelsOptions {
 };
 
 void runExport(const LabelsOptions& o, const Output& out) {
+  // The legend is drawn in the imaging plugin: load it while the assets are read.
+  const io::imaging::Preload imaging;
   const io::AssetsFile a = io::readAssets(o.dir);
   const io::ExportedFiles f = io::exportLabelImage(a.grid, o.output, o.scale);
   out.progress("labels: " + std::to_string(a.grid.geometry.j_max * o.scale) + " x " +
