@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <sstream>
 #include <stdexcept>
@@ -78,8 +79,23 @@ void connectAll(Plan& p, unsigned threads, const std::vector<ConnectingSegment>&
       }
     }
   }
+  // Two threads only where the searches outweigh a second planner: each
+  // thread's planner first writes a state of the whole grid (160 MB at 10 M
+  // cells, ~0.1 s). After the optimized order the searches left are short
+  // (on wide10M 1 173, 833 of them to a neighbouring cell, 7.8 k cells of
+  // Chebyshev distance in all: one thread 143-171 ms, two 400-500 ms); after
+  // `--order areas` they cross the grid (2 817, 180 k cells), where two
+  // threads pay. The measure is the searches' total distance against the
+  // grid's span. Same connections either way: each search is independent.
   constexpr std::size_t kParallelCells = 1'000'000;
-  if (threads == 0) threads = g.cells() >= kParallelCells ? 2 : 1;
+  if (threads == 0) {
+    double span = 0;
+    for (std::size_t t : todo) {
+      const ConnectingSegment& c = p.connections[t];
+      span += std::max(std::abs(c.from.i - c.to.i), std::abs(c.from.j - c.to.j));
+    }
+    threads = g.cells() >= kParallelCells && span >= 4.0 * (g.i_max + g.j_max) ? 2 : 1;
+  }
   threads = unsigned(std::min<std::size_t>(threads, todo.size()));
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
