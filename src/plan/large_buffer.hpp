@@ -53,6 +53,14 @@ inline void pushLarge(std::vector<T>& v, const T& x) {
 // A zero-filled array of trivial T, advised before it is first touched:
 // calloc of a large block maps fresh zero pages without writing them, so
 // pages are only faulted in (as huge pages) where the array is used.
+// Memory from calloc or malloc, given back with free.
+template <class T>
+struct FreeDeleter {
+  void operator()(T* p) const { std::free(p); }
+};
+template <class T>
+using MallocPtr = std::unique_ptr<T, FreeDeleter<T>>;
+
 template <class T>
 class LazyZeroArray {
  public:
@@ -66,11 +74,8 @@ class LazyZeroArray {
   std::size_t size() const { return n_; }
 
  private:
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
-  };
   std::size_t n_ = 0;
-  std::unique_ptr<T, Free> p_;
+  MallocPtr<T> p_;
 };
 
 // An array of trivial T left uninitialised, advised before it is first
@@ -92,11 +97,8 @@ class LargeArray {
   std::size_t size() const { return n_; }
 
  private:
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
-  };
   std::size_t n_ = 0;
-  std::unique_ptr<T, Free> p_;
+  MallocPtr<T> p_;
 };
 
 }  // namespace climbcover::detail
