@@ -24,7 +24,7 @@ std::optional<std::string> encode(const cv::Mat& m, int level = 1) {
   return io::encodePngIndexed(m.data, m.step, m.cols, m.rows, level);
 }
 
-bool sameMat(const cv::Mat& a, const cv::Mat& b) {
+bool samePixels(const cv::Mat& a, const cv::Mat& b) {
   if (a.type() != b.type() || a.size() != b.size()) return false;
   for (int y = 0; y < a.rows; ++y)
     if (std::memcmp(a.ptr(y), b.ptr(y), std::size_t(a.cols) * a.elemSize()) != 0) return false;
@@ -78,8 +78,8 @@ TEST(PngIndexed, DecodesToTheSamePixelsWithOpenCvAndLibpng) {
       EXPECT_EQ(png->substr(1, 3), "PNG");
       EXPECT_EQ(std::uint8_t((*png)[25]), 3) << "colour type: palette";
       const cv::Mat by_opencv = cv::imdecode(std::vector<uchar>(png->begin(), png->end()), cv::IMREAD_UNCHANGED);
-      EXPECT_TRUE(sameMat(by_opencv, m)) << size << " " << colours;
-      EXPECT_TRUE(sameMat(io::toMat(io::decodePng(*png)), m)) << size << " " << colours;
+      EXPECT_TRUE(samePixels(by_opencv, m)) << size << " " << colours;
+      EXPECT_TRUE(samePixels(io::toMat(io::decodePng(*png)), m)) << size << " " << colours;
     }
 }
 
@@ -112,12 +112,12 @@ TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
   ASSERT_NE(roi.step, m.step);
   EXPECT_EQ(*encode(roi), *encode(m));
   EXPECT_EQ(*encode(m), *encode(m.clone()));
-  for (int level : {0, 6, 9}) EXPECT_TRUE(sameMat(io::toMat(io::decodePng(*encode(m, level))), m)) << level;
+  for (int level : {0, 6, 9}) EXPECT_TRUE(samePixels(io::toMat(io::decodePng(*encode(m, level))), m)) << level;
   // Not the pixels of another image: one pixel changed changes the file.
   cv::Mat other = m.clone();
   other.at<cv::Vec3b>(25, 35)[0] ^= 1;
   EXPECT_NE(*encode(other), *encode(m));
-  EXPECT_TRUE(sameMat(io::toMat(io::decodePng(*encode(other))), other));
+  EXPECT_TRUE(samePixels(io::toMat(io::decodePng(*encode(other))), other));
 }
 
 TEST(PngIndexed, RefusesAnEmptyImage) {
