@@ -92,9 +92,24 @@ inline CliResult waitCli(pid_t pid, const std::filesystem::path& capture,
   return r;
 }
 
+// In the sanitizer build, LeakSanitizer's tracer sometimes crashes at a
+// command's exit, after the command's work is done: it reads a bogus
+// dynamic-TLS record (module 9, "DTLS 9 at 0x11b0") of the libraries the
+// plugins dlopen, prints "Tracer caught signal 11" and "LeakSanitizer has
+// encountered a fatal error", and the exit status becomes 1. That is a fault
+// of GCC 12's LSan, not of the command (docs/reliability.md, "LSan's tracer
+// crash"), so such a run is run again, up to twice; any other result,
+// leaks reported included, is returned as it is.
 inline CliResult runCli(const std::vector<std::string>& args, const std::filesystem::path& capture,
                         std::chrono::seconds timeout = std::chrono::seconds(120)) {
-  return waitCli(startCli(args, capture), capture, timeout);
+  CliResult r = waitCli(startCli(args, capture), capture, timeout);
+  for (int retry = 0; retry < 2; ++retry) {
+    const bool tracer_crash = r.err.find("Tracer caught signal") != std::string::npos &&
+                              r.err.find("LeakSanitizer has encountered a fatal error") != std::string::npos;
+    if (!tracer_crash) break;
+    r = waitCli(startCli(args, capture), capture, timeout);
+  }
+  return r;
 }
 
 // Every file below `dir` (relative path -> bytes), to compare folders byte
