@@ -34,8 +34,17 @@ class BucketQueue {
   explicit BucketQueue(double width) : inv_width_(1.0 / width) {}
 
   void reset(double base_f) {
-    std::fill(head_.begin(), head_.begin() + std::ptrdiff_t(used_), kNone);
-    std::fill(occupied_.begin(), occupied_.begin() + std::ptrdiff_t((used_ + 63) / 64), std::uint64_t(0));
+    // A bucket's head is set exactly while its occupied bit is: clear the
+    // heads the bits name, not the whole range. A search that stops at its
+    // target leaves the buckets of the f range beyond it; filling all of
+    // them was 10 M of the paper-size plan's 78 M instructions (1 762
+    // searches, each span thousands of 0.002-wide buckets).
+    const std::size_t words = (used_ + 63) / 64;
+    for (std::size_t w = 0; w < words; ++w) {
+      for (std::uint64_t bits = occupied_[w]; bits != 0; bits &= bits - 1)
+        head_[w * 64 + std::size_t(__builtin_ctzll(bits))] = kNone;
+      occupied_[w] = 0;
+    }
     pool_.clear();
     heap_.clear();
     base_ = base_f;
