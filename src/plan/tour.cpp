@@ -93,11 +93,13 @@ class Search {
         if (spent()) return improved;
         ++report_.iterations;
         if (bad_[j + 1] != bad_[i]) continue;  // a cluster in the stretch cannot run backwards
-        const Visit* before = i ? &t[i - 1] : nullptr;
-        const Visit* after = j + 1 < n ? &t[j + 1] : nullptr;
-        const double old_cost = link(before, &t[i]) + link(&t[j], after) + (fwd_link_[j] - fwd_link_[i]) +
+        // link(before, x) and link(y, after) from the portal arrays.
+        const double* from_before = i ? p_.cost.data() + std::size_t(exit_[i - 1]) * p_.portals : nullptr;
+        const auto in = [&](int e) { return from_before ? from_before[e] : p_.startEdge(e); };
+        const auto out = [&](int x) { return j + 1 < n ? p_.edge(x, entry_[j + 1]) : 0.0; };
+        const double old_cost = in(entry_[i]) + out(exit_[j]) + (fwd_link_[j] - fwd_link_[i]) +
                                 (fwd_internal_[j + 1] - fwd_internal_[i]);
-        const double new_cost = link(before, &back_[j]) + link(&back_[i], after) + (back_link_[j] - back_link_[i]) +
+        const double new_cost = in(back_entry_[j]) + out(back_exit_[i]) + (back_link_[j] - back_link_[i]) +
                                 (back_internal_[j + 1] - back_internal_[i]);
         if (new_cost < old_cost - 1e-9 * (1.0 + std::fabs(old_cost))) {
           std::reverse(t.begin() + std::ptrdiff_t(i), t.begin() + std::ptrdiff_t(j) + 1);
@@ -120,10 +122,16 @@ class Search {
     fwd_internal_.assign(n + 1, 0.0);
     back_internal_.assign(n + 1, 0.0);
     bad_.assign(n + 1, 0);
+    entry_.resize(n);
+    exit_.resize(n);
+    back_entry_.resize(n);
+    back_exit_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       back_[k] = {t[k].c, rev(t[k])};
       const bool ok = back_[k].o >= 0;
       if (!ok) back_[k].o = t[k].o;
+      entry_[k] = entry(t[k]), exit_[k] = exit(t[k]);
+      back_entry_[k] = entry(back_[k]), back_exit_[k] = exit(back_[k]);
       bad_[k + 1] = bad_[k] + (ok ? 0 : 1);
       fwd_internal_[k + 1] = fwd_internal_[k] + internal(t[k]);
       back_internal_[k + 1] = back_internal_[k] + internal(back_[k]);
@@ -144,11 +152,33 @@ class Search {
     return improved;
   }
 
+  // Each candidate is priced from arrays of portals built once per block
+  // (the rest's exits and entries, and its links, the one across the gap
+  // being the `removed` link's replacement): a few loads instead of four
+  // link() calls through the clusters (most of the solver's time at 100 000
+  // candidates). Same sums in the same order, so the same moves.
   bool moveBlock(std::vector<Visit>& t, std::size_t len, std::size_t i) {
     const std::size_t n = t.size();
     const Visit* before = i ? &t[i - 1] : nullptr;
     const Visit* after = i + len < n ? &t[i + len] : nullptr;
     double removed = link(before, &t[i]) + link(&t[i + len - 1], after) - link(before, after);
+    const std::size_t m = n - len;
+    // rest = t without the block: rest_exit_[x] and rest_entry_[x] of
+    // rest[x]; rest_link_[q] = link(rest[q-1], rest[q]) (q = 0: from the
+    // start; q = m: to the end, 0).
+    rest_exit_.resize(m);
+    rest_entry_.resize(m);
+    rest_link_.resize(m + 1);
+    for (std::size_t x = 0; x < m; ++x) {
+      const Visit& v = t[x < i ? x : x + len];
+      rest_exit_[x] = exit(v);
+      rest_entry_[x] = entry(v);
+    }
+    rest_link_[m] = 0.0;
+    for (std::size_t q = 0; q < m; ++q)
+      rest_link_[q] = q ? p_.edge(rest_exit_[q - 1], rest_entry_[q]) : p_.startEdge(rest_entry_[q]);
+    const double* cost = p_.cost.data();
+    const std::size_t portals = p_.portals;
     // A single cluster is tried with each of its 4 options (a node move and
     // a direction flip at once); a longer block forwards and backwards.
     const int variants = len == 1 ? 4 : 2;
@@ -165,23 +195,26 @@ class Search {
       }
       for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_new += link(&b[k], &b[k + 1]);
       for (const Visit& v : b) inside_new += internal(v);
-      // Insert between rest[q-1] and rest[q], rest = t without the block.
-      const std::size_t m = n - len;
+      const int b_in = entry(b.front()), b_out = exit(b.back());
+      const double from_start = p_.startEdge(b_in);
+      const double* into_b = cost + b_in;                          // [exit * portals]: exit -> b's entry
+      const double* out_of_b = cost + std::size_t(b_out) * portals;  // [entry]: b's exit -> entry
+      // Insert between rest[q-1] and rest[q].
       for (std::size_t q = 0; q <= m; ++q) {
         if (q == i && (len == 1 ? dir == t[i].o : dir == 0)) continue;  // back where it was
         if (spent()) return false;
         ++report_.iterations;
-        const auto rest = [&](std::size_t x) -> const Visit* { return &t[x < i ? x : x + len]; };
-        const Visit* a = q ? rest(q - 1) : nullptr;
-        const Visit* z = q < m ? rest(q) : nullptr;
-        const double added = link(a, &b.front()) + link(&b.back(), z) - link(a, z);
+        const double la = q ? into_b[std::size_t(rest_exit_[q - 1]) * portals] : from_start;
+        const double lz = q < m ? out_of_b[rest_entry_[q]] : 0.0;
+        const double added = la + lz - rest_link_[q];
         const double delta = added - removed + inside_new - inside_old;
         if (delta < -1e-9 * (1.0 + std::fabs(removed))) {
+          const auto rest = [&](std::size_t x) -> const Visit& { return t[x < i ? x : x + len]; };
           std::vector<Visit> next;
           next.reserve(n);
           for (std::size_t x = 0; x < m; ++x) {
             if (x == q) next.insert(next.end(), b.begin(), b.end());
-            next.push_back(*rest(x));
+            next.push_back(rest(x));
           }
           if (q == m) next.insert(next.end(), b.begin(), b.end());
           t.swap(next);
@@ -270,6 +303,9 @@ class Search {
   TourReport& report_;
   std::vector<std::array<int, 4>> rev_;
   std::vector<Visit> scratch_, back_;
+  std::vector<int> entry_, exit_, back_entry_, back_exit_;  // twoOpt: portals of t[k] and back_[k]
+  std::vector<int> rest_exit_, rest_entry_;  // moveBlock: per position of the tour without the block
+  std::vector<double> rest_link_;
   std::vector<double> fwd_link_, back_link_, fwd_internal_, back_internal_;
   std::vector<std::uint32_t> bad_;
 };
