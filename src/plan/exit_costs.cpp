@@ -194,10 +194,17 @@ std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
   // Below a few million cells the record stays in cache: no prefetching.
   const bool prefetch = paddedCells() >= kPrefetchCells;
   std::size_t expanded = 0;
+  // The neighbour offsets in registers and the eight steps unrolled: the
+  // loop over a member array was half the flood's instructions.
+  std::ptrdiff_t off[8];
+  for (int k = 0; k < 8; ++k) off[k] = offset_[k];
+  FloodCell* const base = cells.data();
   for (std::size_t bucket = 0; pending > 0; ++bucket) {
     std::vector<Entry>& here = ring[bucket & 3];
-    const std::size_t ahead = prefetch ? here.size() : 0;
-    for (std::size_t q = 0; q < here.size(); ++q) {
+    // Fixed while it drains: a step costs at least 1, so nothing lands here.
+    const std::size_t count = here.size();
+    const std::size_t ahead = prefetch ? count : 0;
+    for (std::size_t q = 0; q < count; ++q) {
       if (q + kAhead < ahead) {
         // The neighbourhood of a cell kAhead pops on: the flood jumps about
         // a 240 MB array (10 M cells), one cache miss per row otherwise.
@@ -208,25 +215,26 @@ std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
         }
       }
       const Entry e = here[q];
-      const FloodCell from = cells[e.idx];
-      if (e.g > from.g) continue;  // stale
+      FloodCell* const at = base + e.idx;
+      if (e.g > at->g) continue;  // stale
       ++expanded;
-      const std::array<double, 8>& up = enter[std::size_t(e.row)];
-      const std::array<double, 8>& down = leave[std::size_t(e.row)];
+      const std::int32_t label = at->label;
+      const double back = at->back;
+      const double* const up = enter[std::size_t(e.row)].data();
+      const double* const down = leave[std::size_t(e.row)].data();
+#pragma GCC unroll 8
       for (int k = 0; k < 8; ++k) {
-        const std::uint32_t nb = std::uint32_t(std::ptrdiff_t(e.idx) + offset_[k]);
-        FloodCell& c = cells[nb];
-        const double gn = e.g + up[std::size_t(k)];
+        FloodCell& c = at[off[k]];
+        const double gn = e.g + up[k];
         if (!(gn < c.g)) continue;  // not cheaper, or blocked
         c.g = gn;
-        c.label = from.label;
-        c.back = from.back + down[std::size_t(k)];  // the step nb -> e enters e
-        ring[std::size_t(gn) & 3].push_back({gn, nb, e.row + kDi[k]});
-        ++pending;
+        c.label = label;
+        c.back = back + down[k];  // the step nb -> e enters e
+        ring[std::size_t(gn) & 3].push_back({gn, std::uint32_t(std::ptrdiff_t(e.idx) + off[k]), e.row + kDi[k]});
       }
     }
-    pending -= here.size();
     here.clear();
+    pending = ring[0].size() + ring[1].size() + ring[2].size() + ring[3].size();
   }
   return expanded;
 }
@@ -241,22 +249,28 @@ namespace {
 // label.
 template <class Cells, class F>
 void forEachJoin(const Cells& cells, std::size_t height, std::size_t width, const std::vector<double>& weight, F&& f) {
-  // Right, and the three below: (0, 1), (1, -1), (1, 0), (1, 1).
-  constexpr int kDown[4] = {4, 5, 6, 7};
-  for (std::size_t r = 1; r + 1 < height; ++r)
+  // Right, and the three below: (0, 1), (1, -1), (1, 0), (1, 1): directions
+  // 4 to 7, as offsets in the padded grid, the four unrolled.
+  const std::ptrdiff_t w = std::ptrdiff_t(width);
+  const std::ptrdiff_t down[4] = {1, w - 1, w, w + 1};
+  for (std::size_t r = 1; r + 1 < height; ++r) {
+    const double w_here = weight[r], w_below = weight[r + 1];
     for (std::size_t col = 1; col + 1 < width; ++col) {
       const std::size_t y = r * width + col;
       const std::int32_t b = cells[y].label;
       if (b < 0) continue;
-      for (int k : kDown) {
-        const std::size_t x = std::size_t(std::ptrdiff_t(y) + std::ptrdiff_t(kDi[k]) * std::ptrdiff_t(width) + kDj[k]);
+#pragma GCC unroll 4
+      for (int d = 0; d < 4; ++d) {
+        const int k = 4 + d;
+        const std::size_t x = std::size_t(std::ptrdiff_t(y) + down[d]);
         const std::int32_t a = cells[x].label;
         if (a < 0 || a == b) continue;
-        const std::size_t rx = r + std::size_t(kDi[k]);
-        f(a, b, cells[x].g + weight[r] * kLen[k] + cells[y].back);   // x -> y enters y's row
-        f(b, a, cells[y].g + weight[rx] * kLen[k] + cells[x].back);  // y -> x enters x's row
+        const double w_x = kDi[k] == 0 ? w_here : w_below;  // x's row
+        f(a, b, cells[x].g + w_here * kLen[k] + cells[y].back);  // x -> y enters y's row
+        f(b, a, cells[y].g + w_x * kLen[k] + cells[x].back);     // y -> x enters x's row
       }
     }
+  }
 }
 
 }  // namespace

@@ -18,6 +18,72 @@ namespace {
 
 constexpr double kNoPath = std::numeric_limits<double>::infinity();  // unknown or unreachable
 
+// A binary heap of end ids keyed by (dist[end], end), with decrease-key.
+class FrontierHeap {
+ public:
+  explicit FrontierHeap(const std::vector<double>& dist) : dist_(dist), pos_(dist.size(), -1) {}
+  bool empty() const { return heap_.empty(); }
+  void push(int e) {
+    pos_[std::size_t(e)] = int(heap_.size());
+    heap_.push_back(e);
+    up(heap_.size() - 1);
+  }
+  void decreased(int e) { up(std::size_t(pos_[std::size_t(e)])); }
+  int pop() {
+    const int top = heap_.front();
+    pos_[std::size_t(top)] = -1;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      pos_[std::size_t(last)] = 0;
+      down(0);
+    }
+    return top;
+  }
+  void clear() {
+    for (int e : heap_) pos_[std::size_t(e)] = -1;
+    heap_.clear();
+  }
+
+ private:
+  bool before(int a, int b) const {
+    const double da = dist_[std::size_t(a)], db = dist_[std::size_t(b)];
+    return da < db || (da == db && a < b);
+  }
+  void place(std::size_t at, int e) {
+    heap_[at] = e;
+    pos_[std::size_t(e)] = int(at);
+  }
+  void up(std::size_t at) {
+    const int e = heap_[at];
+    while (at > 0) {
+      const std::size_t parent = (at - 1) / 2;
+      if (!before(e, heap_[parent])) break;
+      place(at, heap_[parent]);
+      at = parent;
+    }
+    place(at, e);
+  }
+  void down(std::size_t at) {
+    const int e = heap_[at];
+    const std::size_t n = heap_.size();
+    for (;;) {
+      std::size_t child = 2 * at + 1;
+      if (child >= n) break;
+      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], e)) break;
+      place(at, heap_[child]);
+      at = child;
+    }
+    place(at, e);
+  }
+
+  const std::vector<double>& dist_;
+  std::vector<int> heap_;
+  std::vector<int> pos_;  // per end: its index in heap_, -1 when not in it
+};
+
 // The route as the polish sees it: per position the run, whether it is
 // travelled against its stored direction, and its entry and exit cells;
 // per junction p -> p+1 the A* cost forwards and walked backwards (entry of
@@ -115,36 +181,40 @@ class Polisher {
     near_to_.assign(cells.size(), {});
     std::vector<double> dist(cells.size(), kNoPath);
     std::vector<int> touched;
-    // The frontier, cheapest first, ties to the lower end: a total order,
-    // so the ends settled do not depend on how the heap keeps them.
-    std::vector<std::pair<double, int>> heap;
-    heap.reserve(64);
     touched.reserve(64);
+    // The frontier, cheapest first, ties to the lower end: a total order,
+    // so the ends settled (and their costs) do not depend on how the heap
+    // keeps them. Indexed, with decrease-key: each end is in it once, so no
+    // stale entries to push and pop (the lazy heap was most of this stage).
+    FrontierHeap heap(dist);
     std::vector<std::size_t> reached(cells.size(), 0);
     for (std::size_t src = 0; src < cells.size(); ++src) {
       std::vector<Near>& mine = near_[src];
       mine.reserve(settings_.near_ends);
-      heap.assign(1, {0.0, int(src)});
       dist[src] = 0;
       touched.assign(1, int(src));
+      heap.push(int(src));
       while (!heap.empty() && mine.size() < settings_.near_ends) {
-        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-        const auto [d0, at] = heap.back();
-        heap.pop_back();
-        if (d0 > dist[std::size_t(at)]) continue;
+        const int at = heap.pop();
+        const double d0 = dist[std::size_t(at)];
         if (at != int(src)) mine.push_back({at, d0});
         for (std::size_t k = first[std::size_t(at)]; k < first[std::size_t(at) + 1]; ++k) {
           const MultiTargetSearch::Join& j = joins[k];
           const double d = d0 + j.cost;
           double& dj = dist[std::size_t(j.to)];
-          if (d < dj) {
-            if (dj == kNoPath) touched.push_back(j.to);
+          if (d < dj) {  // never a settled end: its cost is at most d0
+            const bool fresh = dj == kNoPath;
             dj = d;
-            heap.push_back({d, j.to});
-            std::push_heap(heap.begin(), heap.end(), std::greater<>());
+            if (fresh) {
+              touched.push_back(j.to);
+              heap.push(j.to);
+            } else {
+              heap.decreased(j.to);
+            }
           }
         }
       }
+      heap.clear();
       for (int t : touched) dist[std::size_t(t)] = kNoPath;
       for (const Near& n : mine) ++reached[std::size_t(n.end)];
       std::sort(mine.begin(), mine.end(), [](const Near& a, const Near& b) { return a.end < b.end; });
