@@ -21,6 +21,12 @@ class Search {
     rev_.resize(p.clusters.size());
     for (std::size_t c = 0; c < p.clusters.size(); ++c)
       for (int o = 0; o < 4; ++o) rev_[c][std::size_t(o)] = p.reversedOption(c, o);
+    // The matrix with a row for the start (its edges) and a column for the
+    // end (0): every link one load, the tour's two ends included.
+    const std::size_t n = p.portals, w = n + 1;
+    ext_.assign(w * w, 0.0);
+    for (std::size_t a = 0; a < n; ++a) std::copy_n(&p.cost[a * n], n, &ext_[a * w]);
+    for (std::size_t b = 0; b < n; ++b) ext_[n * w + b] = p.startEdge(int(b));
   }
 
   int entry(const Visit& v) const { return p_.clusters[std::size_t(v.c)][std::size_t(v.o)].entry; }
@@ -163,22 +169,26 @@ class Search {
     const Visit* after = i + len < n ? &t[i + len] : nullptr;
     double removed = link(before, &t[i]) + link(&t[i + len - 1], after) - link(before, after);
     const std::size_t m = n - len;
-    // rest = t without the block: rest_exit_[x] and rest_entry_[x] of
-    // rest[x]; rest_link_[q] = link(rest[q-1], rest[q]) (q = 0: from the
-    // start; q = m: to the end, 0).
-    rest_exit_.resize(m);
-    rest_entry_.resize(m);
+    // rest = t without the block (m >= 1: orOpt moves blocks shorter than
+    // the tour). Inserting it between rest[q-1] and rest[q], q = 0 .. m,
+    // adds ext_[row_[q] + entry] + ext_[exit + col_[q]] and drops
+    // rest_link_[q], with row_[q] the row of rest[q-1]'s exit (the start's
+    // for q = 0) and col_[q] rest[q]'s entry (the end's for q = m).
+    const std::size_t w = p_.portals + 1, end = p_.portals;
+    row_.resize(m + 1);
+    col_.resize(m + 1);
     rest_link_.resize(m + 1);
+    row_[0] = end * w;
     for (std::size_t x = 0; x < m; ++x) {
       const Visit& v = t[x < i ? x : x + len];
-      rest_exit_[x] = exit(v);
-      rest_entry_[x] = entry(v);
+      row_[x + 1] = std::size_t(exit(v)) * w;
+      col_[x] = std::size_t(entry(v));
     }
-    rest_link_[m] = 0.0;
-    for (std::size_t q = 0; q < m; ++q)
-      rest_link_[q] = q ? p_.edge(rest_exit_[q - 1], rest_entry_[q]) : p_.startEdge(rest_entry_[q]);
-    const double* cost = p_.cost.data();
-    const std::size_t portals = p_.portals;
+    col_[m] = end;
+    for (std::size_t q = 0; q <= m; ++q) rest_link_[q] = ext_[row_[q] + col_[q]];
+    const double threshold = -1e-9 * (1.0 + std::fabs(removed));
+    std::size_t iterations = report_.iterations;  // written back on every way out
+    const std::size_t cap = settings_.max_iterations;
     // A single cluster is tried with each of its 4 options (a node move and
     // a direction flip at once); a longer block forwards and backwards.
     const int variants = len == 1 ? 4 : 2;
@@ -195,33 +205,48 @@ class Search {
       }
       for (std::size_t k = 0; k + 1 < b.size(); ++k) inside_new += link(&b[k], &b[k + 1]);
       for (const Visit& v : b) inside_new += internal(v);
-      const int b_in = entry(b.front()), b_out = exit(b.back());
-      const double from_start = p_.startEdge(b_in);
-      const double* into_b = cost + b_in;                          // [exit * portals]: exit -> b's entry
-      const double* out_of_b = cost + std::size_t(b_out) * portals;  // [entry]: b's exit -> entry
-      // Insert between rest[q-1] and rest[q].
-      for (std::size_t q = 0; q <= m; ++q) {
-        if (q == i && (len == 1 ? dir == t[i].o : dir == 0)) continue;  // back where it was
-        if (spent()) return false;
-        ++report_.iterations;
-        const double la = q ? into_b[std::size_t(rest_exit_[q - 1]) * portals] : from_start;
-        const double lz = q < m ? out_of_b[rest_entry_[q]] : 0.0;
-        const double added = la + lz - rest_link_[q];
-        const double delta = added - removed + inside_new - inside_old;
-        if (delta < -1e-9 * (1.0 + std::fabs(removed))) {
-          const auto rest = [&](std::size_t x) -> const Visit& { return t[x < i ? x : x + len]; };
-          std::vector<Visit> next;
-          next.reserve(n);
-          for (std::size_t x = 0; x < m; ++x) {
-            if (x == q) next.insert(next.end(), b.begin(), b.end());
-            next.push_back(rest(x));
-          }
-          if (q == m) next.insert(next.end(), b.begin(), b.end());
-          t.swap(next);
-          return true;
+      const double* into_b = ext_.data() + entry(b.front());            // [row_[q]]
+      const double* out_of_b = ext_.data() + std::size_t(exit(b.back())) * w;  // [col_[q]]
+      // The candidates, q = 0 .. m in order but `skip` (back where it
+      // was); the first that gains is taken. The budget allows `avail`
+      // more: those below `stop`.
+      const std::size_t skip = (len == 1 ? dir == t[i].o : dir == 0) ? i : m + 1;
+      const std::size_t count = skip <= m ? m : m + 1, avail = cap > iterations ? cap - iterations : 0;
+      const std::size_t stop = avail >= count ? m + 1 : avail + (skip < avail ? 1 : 0);
+      // First q in [lo, hi) whose insertion gains, else hi.
+      const auto first = [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t q = lo; q < hi; ++q) {
+          const double added = into_b[row_[q]] + out_of_b[col_[q]] - rest_link_[q];
+          const double delta = added - removed + inside_new - inside_old;
+          if (delta < threshold) return q;
         }
+        return hi;
+      };
+      const std::size_t cut = std::min(skip, stop);
+      std::size_t q = first(0, cut);
+      if (q == cut && skip + 1 < stop) q = first(skip + 1, stop);
+      const bool found = q < stop && q != skip;
+      const std::size_t evaluated = (found ? q + 1 : stop) - (skip < (found ? q : stop) ? 1 : 0);
+      iterations += evaluated;
+      if (found) {
+        report_.iterations = iterations;
+        const auto rest = [&](std::size_t x) -> const Visit& { return t[x < i ? x : x + len]; };
+        std::vector<Visit> next;
+        next.reserve(n);
+        for (std::size_t x = 0; x < m; ++x) {
+          if (x == q) next.insert(next.end(), b.begin(), b.end());
+          next.push_back(rest(x));
+        }
+        if (q == m) next.insert(next.end(), b.begin(), b.end());
+        t.swap(next);
+        return true;
+      }
+      if (avail < count) {  // spent within this variant
+        report_.iterations = iterations;
+        return false;
       }
     }
+    report_.iterations = iterations;
     return false;
   }
 
@@ -304,7 +329,8 @@ class Search {
   std::vector<std::array<int, 4>> rev_;
   std::vector<Visit> scratch_, back_;
   std::vector<int> entry_, exit_, back_entry_, back_exit_;  // twoOpt: portals of t[k] and back_[k]
-  std::vector<int> rest_exit_, rest_entry_;  // moveBlock: per position of the tour without the block
+  std::vector<double> ext_;  // (portals + 1)^2: cost, a start row, an end column
+  std::vector<std::size_t> row_, col_;  // moveBlock: per insertion place in the tour without the block
   std::vector<double> rest_link_;
   std::vector<double> fwd_link_, back_link_, fwd_internal_, back_internal_;
   std::vector<std::uint32_t> bad_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "climbcover/plan/area.hpp"
@@ -116,6 +117,40 @@ TEST(Tour, IterationBudgetIsCountedAndDeterministic) {
   EXPECT_EQ(a.option, b.option);
   EXPECT_EQ(a.cost, b.cost);
   expectValidTour(p, a);
+}
+
+TEST(Tour, LargerBudgetContinuesTheSameSearch) {
+  // The budget cuts one fixed sequence of candidate moves: a run with budget
+  // b evaluates exactly min(b, what the free run evaluates), and as moves
+  // and kicks are only kept when they gain, the tour it returns never costs
+  // more than with a smaller budget. Every cut point is tried on a stretch
+  // of budgets, so a candidate counted twice or not at all shows up.
+  std::mt19937 rng(5);
+  for (int n = 0; n < 4; ++n) {
+    const TourProblem p = randomProblem(rng, 14 + std::size_t(n) * 3, n % 2 == 1);
+    TourSettings s;
+    s.kicks = 3;
+    s.max_iterations = std::size_t(-1);
+    TourReport free_run;
+    const Tour full = solveTour(p, {}, s, &free_run);
+    ASSERT_TRUE(free_run.converged);
+    double last = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b <= free_run.iterations + 3; b += 1 + b / 64) {
+      s.max_iterations = b;
+      TourReport r;
+      const Tour t = solveTour(p, {}, s, &r);
+      expectValidTour(p, t);
+      EXPECT_EQ(r.iterations, std::min(b, free_run.iterations)) << "budget " << b;
+      if (b != free_run.iterations) {
+        EXPECT_EQ(r.converged, b > free_run.iterations) << "budget " << b;
+      }
+      EXPECT_LE(t.cost, last) << "budget " << b;
+      last = t.cost;
+      if (b >= free_run.iterations) {
+        EXPECT_EQ(t.order, full.order);
+      }
+    }
+  }
 }
 
 TEST(Tour, SeedIsNeverBeaten) {
