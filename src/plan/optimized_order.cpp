@@ -42,6 +42,13 @@ constexpr double kNoEdge = std::numeric_limits<double>::infinity();
 // Row k is copied out so that the compiler knows the rows do not alias and
 // vectorises the inner loop (a third of the time on 116 portals); a == k
 // changes nothing (d[k][k] = 0), so skipping it or not gives the same matrix.
+// On x86-64 also built for AVX2, picked at load time where the CPU has it:
+// four sums and minima per instruction instead of two (half the ordering's
+// model on 116 portals). Additions and minima are exact IEEE operations, so
+// either build gives the same matrix to the bit.
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void closeOver(std::vector<double>& d, std::size_t n) {
   std::vector<double> row_k(n);
   for (std::size_t k = 0; k < n; ++k) {
