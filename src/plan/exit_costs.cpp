@@ -196,8 +196,8 @@ std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
   std::size_t expanded = 0;
   // The neighbour offsets in registers and the eight steps unrolled: the
   // loop over a member array was half the flood's instructions.
-  std::ptrdiff_t off[8];
-  for (int k = 0; k < 8; ++k) off[k] = offset_[k];
+  std::ptrdiff_t off[8], bytes[8];  // in cells, and in bytes (no scaling per step)
+  for (int k = 0; k < 8; ++k) off[k] = offset_[k], bytes[k] = offset_[k] * std::ptrdiff_t(sizeof(FloodCell));
   FloodCell* const base = cells.data();
   for (std::size_t bucket = 0; pending > 0; ++bucket) {
     std::vector<Entry>& here = ring[bucket & 3];
@@ -224,7 +224,7 @@ std::size_t MultiTargetSearch::flood(detail::LargeArray<FloodCell>& cells) {
       const double* const down = leave[std::size_t(e.row)].data();
 #pragma GCC unroll 8
       for (int k = 0; k < 8; ++k) {
-        FloodCell& c = at[off[k]];
+        FloodCell& c = *reinterpret_cast<FloodCell*>(reinterpret_cast<char*>(at) + bytes[k]);
         const double gn = e.g + up[k];
         if (!(gn < c.g)) continue;  // not cheaper, or blocked
         c.g = gn;
