@@ -17,6 +17,7 @@ add_library(climbcover_plan STATIC
   sensor_stages.cpp
   exit_costs.cpp
   tour.cpp
+  tour_bounds.cpp
   optimized_order.cpp
   route_polish.cpp
   seam_turn.cpp

@@ -11,78 +11,13 @@
 #include <unordered_map>
 
 #include "climbcover/plan/exit_costs.hpp"
+#include "frontier_heap.hpp"
 
 namespace climbcover {
 
 namespace {
 
 constexpr double kNoPath = std::numeric_limits<double>::infinity();  // unknown or unreachable
-
-// A binary heap of end ids keyed by (dist[end], end), with decrease-key.
-class FrontierHeap {
- public:
-  explicit FrontierHeap(const std::vector<double>& dist) : dist_(dist), pos_(dist.size(), -1) {}
-  bool empty() const { return heap_.empty(); }
-  void push(int e) {
-    pos_[std::size_t(e)] = int(heap_.size());
-    heap_.push_back(e);
-    up(heap_.size() - 1);
-  }
-  void decreased(int e) { up(std::size_t(pos_[std::size_t(e)])); }
-  int pop() {
-    const int top = heap_.front();
-    pos_[std::size_t(top)] = -1;
-    const int last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      pos_[std::size_t(last)] = 0;
-      down(0);
-    }
-    return top;
-  }
-  void clear() {
-    for (int e : heap_) pos_[std::size_t(e)] = -1;
-    heap_.clear();
-  }
-
- private:
-  bool before(int a, int b) const {
-    const double da = dist_[std::size_t(a)], db = dist_[std::size_t(b)];
-    return da < db || (da == db && a < b);
-  }
-  void place(std::size_t at, int e) {
-    heap_[at] = e;
-    pos_[std::size_t(e)] = int(at);
-  }
-  void up(std::size_t at) {
-    const int e = heap_[at];
-    while (at > 0) {
-      const std::size_t parent = (at - 1) / 2;
-      if (!before(e, heap_[parent])) break;
-      place(at, heap_[parent]);
-      at = parent;
-    }
-    place(at, e);
-  }
-  void down(std::size_t at) {
-    const int e = heap_[at];
-    const std::size_t n = heap_.size();
-    for (;;) {
-      std::size_t child = 2 * at + 1;
-      if (child >= n) break;
-      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
-      if (!before(heap_[child], e)) break;
-      place(at, heap_[child]);
-      at = child;
-    }
-    place(at, e);
-  }
-
-  const std::vector<double>& dist_;
-  std::vector<int> heap_;
-  std::vector<int> pos_;  // per end: its index in heap_, -1 when not in it
-};
 
 // The route as the polish sees it: per position the run, whether it is
 // travelled against its stored direction, and its entry and exit cells;
@@ -185,8 +120,8 @@ class Polisher {
     // The frontier, cheapest first, ties to the lower end: a total order,
     // so the ends settled (and their costs) do not depend on how the heap
     // keeps them. Indexed, with decrease-key: each end is in it once, so no
-    // stale entries to push and pop (the lazy heap was most of this stage).
-    FrontierHeap heap(dist);
+    // stale entries to push and pop (frontier_heap.hpp).
+    detail::FrontierHeap heap(dist);
     std::vector<std::size_t> reached(cells.size(), 0);
     for (std::size_t src = 0; src < cells.size(); ++src) {
       std::vector<Near>& mine = near_[src];
