@@ -245,7 +245,7 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   // palette PNG when it holds at most 256 colours (every plan of the usual
   // labels): a third of the bytes to filter and deflate.
   try {
-    if (std::optional<std::string> indexed = encodePngIndexed(canvas.data, canvas.step, canvas.cols, canvas.rows, 1))
+    if (std::optional<std::string> indexed = encodePngIndexed(canvas.data, canvas.step, canvas.cols, canvas.rows))
       return std::move(*indexed);
     return encodePng(toImage(canvas), 1, PngFilters::up);
   } catch (const ImageCodecError& e) {

@@ -26,7 +26,7 @@ target_link_libraries(climbcover_plugin_loader PUBLIC climbcover_core ${CMAKE_DL
 # and its eight compression libraries are the plugin climbcover-tiff.so,
 # loaded to write a TIFF or to read one that tiff_baseline.cpp declines
 # (tiff_codec.hpp); climbcover_tiff is the same code for the tests.
-add_library(climbcover_image_codec STATIC image_codec.cpp png_indexed.cpp tiff_baseline.cpp)
+add_library(climbcover_image_codec STATIC image_codec.cpp png_indexed.cpp deflate_rle.cpp tiff_baseline.cpp)
 target_link_libraries(climbcover_image_codec PUBLIC climbcover_core climbcover_plugin_loader PRIVATE PNG::PNG ZLIB::ZLIB)
 add_library(climbcover_tiff STATIC tiff_libtiff.cpp)
 target_link_libraries(climbcover_tiff PUBLIC climbcover_core PRIVATE TIFF::TIFF)

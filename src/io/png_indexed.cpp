@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "deflate_rle.hpp"
+
 namespace climbcover::io {
 namespace {
 
@@ -58,23 +60,22 @@ class Palette {
 
 }  // namespace
 
-std::optional<std::string> encodePngIndexed(const std::uint8_t* bgr, std::size_t stride, int width, int height,
-                                            int level) {
+std::optional<std::string> encodePngIndexed(const std::uint8_t* bgr, std::size_t stride, int width, int height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("encodePngIndexed: empty image");
-  const std::size_t w = std::size_t(width), row_bytes = w + 1;
+  const std::size_t w = std::size_t(width);
   // Filtered scanlines: filter byte 2 (up), then each index less the one
-  // above it (the row above the first is zeros, PNG spec 9.2).
-  std::vector<std::uint8_t> filtered(row_bytes * std::size_t(height));
-  std::vector<std::uint8_t> prev(w, 0), cur(w);
+  // above it (the row above the first is zeros, PNG spec 9.2), streamed
+  // into the deflater row by row: no buffer of the whole image.
+  std::vector<std::uint8_t> prev(w, 0), cur(w), filtered(w);
   Palette palette;
+  RleDeflater z;
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* p = bgr + std::size_t(y) * stride;
-    std::uint8_t* f = filtered.data() + std::size_t(y) * row_bytes;
-    f[0] = 2;
+    z.run(2, 1);
     // A row like the one above (most of a figure drawn several pixels per
-    // cell) filters to zeros and has the same indices: one memcmp.
+    // cell) filters to zeros and has the same indices: one memcmp, one run.
     if (y > 0 && std::memcmp(p, p - stride, 3 * w) == 0) {
-      std::memset(f + 1, 0, w);
+      z.run(0, w);
       continue;
     }
     // Runs of one colour are most of a figure: look each run up once. And
@@ -107,22 +108,11 @@ std::optional<std::string> encodePngIndexed(const std::uint8_t* bgr, std::size_t
       }
       cur[x] = std::uint8_t(last_index);
     }
-    for (std::size_t x = 0; x < w; ++x) f[x + 1] = std::uint8_t(cur[x] - prev[x]);
+    for (std::size_t x = 0; x < w; ++x) filtered[x] = std::uint8_t(cur[x] - prev[x]);
+    z.bytes(filtered.data(), w);
     std::swap(prev, cur);
   }
-
-  z_stream z{};
-  if (deflateInit2(&z, std::clamp(level, 0, 9), Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("zlib: cannot start a deflate stream");
-  std::vector<std::uint8_t> idat(deflateBound(&z, uLong(filtered.size())));
-  z.next_in = filtered.data();
-  z.avail_in = uInt(filtered.size());
-  z.next_out = idat.data();
-  z.avail_out = uInt(idat.size());
-  const int rc = deflate(&z, Z_FINISH);
-  idat.resize(idat.size() - z.avail_out);
-  deflateEnd(&z);
-  if (rc != Z_STREAM_END) throw std::runtime_error("zlib: deflate did not finish");
+  const std::vector<std::uint8_t> idat = z.finish();
 
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::uint8_t ihdr[13] = {};

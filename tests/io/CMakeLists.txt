@@ -7,6 +7,6 @@ climbcover_test(test_io
   LIBS climbcover_cli_io opencv_core opencv_imgcodecs)
 
 # Issue 15: PNG and float TIFF without OpenCV's imgcodecs, checked against it.
-climbcover_test(test_image_codec SOURCES image_codec_test.cpp png_indexed_test.cpp
-                LIBS climbcover_image_codec climbcover_tiff TIFF::TIFF opencv_core opencv_imgcodecs)
+climbcover_test(test_image_codec SOURCES image_codec_test.cpp png_indexed_test.cpp deflate_rle_test.cpp
+                LIBS climbcover_image_codec climbcover_tiff TIFF::TIFF ZLIB::ZLIB opencv_core opencv_imgcodecs)
 target_include_directories(test_image_codec PRIVATE ${PROJECT_SOURCE_DIR}/src/io)

@@ -20,8 +20,8 @@ namespace io = climbcover::io;
 
 namespace {
 
-std::optional<std::string> encode(const cv::Mat& m, int level = 1) {
-  return io::encodePngIndexed(m.data, m.step, m.cols, m.rows, level);
+std::optional<std::string> encode(const cv::Mat& m) {
+  return io::encodePngIndexed(m.data, m.step, m.cols, m.rows);
 }
 
 bool samePixels(const cv::Mat& a, const cv::Mat& b) {
@@ -103,7 +103,7 @@ TEST(PngIndexed, DeclinesMoreThan256Colours) {
   EXPECT_FALSE(encode(n));
 }
 
-TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
+TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStride) {
   cv::RNG rng(15);
   const cv::Mat m = figureLike(50, 70, 30, rng);
   cv::Mat wide(60, 90, CV_8UC3, cv::Scalar(1, 2, 3));
@@ -112,7 +112,6 @@ TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
   ASSERT_NE(roi.step, m.step);
   EXPECT_EQ(*encode(roi), *encode(m));
   EXPECT_EQ(*encode(m), *encode(m.clone()));
-  for (int level : {0, 6, 9}) EXPECT_TRUE(samePixels(io::toMat(io::decodePng(*encode(m, level))), m)) << level;
   // Not the pixels of another image: one pixel changed changes the file.
   cv::Mat other = m.clone();
   other.at<cv::Vec3b>(25, 35)[0] ^= 1;
@@ -121,5 +120,5 @@ TEST(PngIndexed, SamePixelsGiveTheSameBytesWhateverTheStrideAndLevel) {
 }
 
 TEST(PngIndexed, RefusesAnEmptyImage) {
-  EXPECT_THROW(io::encodePngIndexed(nullptr, 0, 0, 5, 1), std::invalid_argument);
+  EXPECT_THROW(io::encodePngIndexed(nullptr, 0, 0, 5), std::invalid_argument);
 }
