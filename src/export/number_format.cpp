@@ -20,8 +20,29 @@ constexpr std::uint64_t kPow10[] = {1,          10,          100,          1000,
 // path.csv, poses.csv and path.ply (docs/performance.md, "Writes"); this is
 // several times faster, and tests/export/number_format_test.cpp checks it
 // against to_chars digit for digit, ties included.
-bool appendFixedFast(std::string& out, double value, int decimals) {
-  if (decimals < 0 || decimals > 9 || !(std::fabs(value) < 2147483648.0)) return false;
+// Two digits at a time: "00" .. "99".
+struct DigitPairs {
+  char d[200];
+  constexpr DigitPairs() : d() {
+    for (int k = 0; k < 100; ++k) d[2 * k] = char('0' + k / 10), d[2 * k + 1] = char('0' + k % 10);
+  }
+};
+constexpr DigitPairs kPairs;
+
+// Writes `count` digits of v (leading zeros kept) ending just before `end`.
+char* digitsBackward(char* end, std::uint64_t v, int count) {
+  for (; count >= 2; count -= 2, v /= 100) {
+    end -= 2;
+    std::memcpy(end, kPairs.d + 2 * (v % 100), 2);
+  }
+  if (count) *--end = char('0' + v % 10);
+  return end;
+}
+
+// `decimals` a constant: its divisions become multiplications.
+template <int decimals>
+char* formatFixedFast(char* dst, double value) {
+  if (!(std::fabs(value) < 2147483648.0)) return nullptr;
   std::uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
   const int biased = int((bits >> 52) & 0x7ff);
@@ -39,18 +60,19 @@ bool appendFixedFast(std::string& out, double value, int decimals) {
     const u128 r = n & (one - 1), half = one >> 1;
     if (r > half || (r == half && (q & 1))) ++q;
   }
-  char buf[32];
-  char* p = buf + sizeof buf;
-  std::uint64_t whole = q / kPow10[decimals], part = q % kPow10[decimals];
-  for (int k = 0; k < decimals; ++k, part /= 10) *--p = char('0' + part % 10);
-  if (decimals > 0) *--p = '.';
-  do {
-    *--p = char('0' + whole % 10);
-    whole /= 10;
-  } while (whole);
-  if (value < 0 && q != 0) *--p = '-';  // "-0.000" is written "0.000"
-  out.append(p, std::size_t(buf + sizeof buf - p));
-  return true;
+  const std::uint64_t whole = q / kPow10[decimals], part = q % kPow10[decimals];
+  int whole_digits = 1;
+  while (whole_digits < 10 && whole >= kPow10[whole_digits]) ++whole_digits;
+  char* p = dst;
+  if (value < 0 && q != 0) *p++ = '-';  // "-0.000" is written "0.000"
+  p += whole_digits;
+  digitsBackward(p, whole, whole_digits);
+  if (decimals > 0) {
+    *p++ = '.';
+    p += decimals;
+    digitsBackward(p, part, decimals);
+  }
+  return p;
 }
 
 }  // namespace
@@ -72,12 +94,36 @@ void appendFixedExact(std::string& out, double value, int decimals) {
   out.append(begin, std::size_t(r.ptr - begin));
 }
 
-void appendFixed(std::string& out, double value, int decimals) {
+char* formatFixed(char* dst, double value, int decimals) {
   if (!std::isfinite(value)) {
-    out += "nan";  // never written for valid assets (every waypoint has a radius)
-    return;
+    std::memcpy(dst, "nan", 3);  // never written for valid assets (every waypoint has a radius)
+    return dst + 3;
   }
-  if (!appendFixedFast(out, value, decimals)) appendFixedExact(out, value, decimals);
+  char* end = nullptr;
+  switch (decimals) {  // the writers' counts, and the rest the tests meet
+    case 0: end = formatFixedFast<0>(dst, value); break;
+    case 1: end = formatFixedFast<1>(dst, value); break;
+    case 2: end = formatFixedFast<2>(dst, value); break;
+    case 3: end = formatFixedFast<3>(dst, value); break;
+    case 4: end = formatFixedFast<4>(dst, value); break;
+    case 5: end = formatFixedFast<5>(dst, value); break;
+    case 6: end = formatFixedFast<6>(dst, value); break;
+    case 7: end = formatFixedFast<7>(dst, value); break;
+    case 8: end = formatFixedFast<8>(dst, value); break;
+    case 9: end = formatFixedFast<9>(dst, value); break;
+    default: break;
+  }
+  if (end) return end;
+  std::string s;
+  appendFixedExact(s, value, decimals);
+  if (s.size() > kFixedMaxChars) throw std::runtime_error("number too large to format");
+  std::memcpy(dst, s.data(), s.size());
+  return dst + s.size();
+}
+
+void appendFixed(std::string& out, double value, int decimals) {
+  char buf[kFixedMaxChars];
+  out.append(buf, std::size_t(formatFixed(buf, value, decimals) - buf));
 }
 
 std::string fixed(double value, int decimals) {

@@ -1,15 +1,19 @@
 #include "climbcover/export/path_ply.hpp"
 
+#include <charconv>
+
 #include "climbcover/export/number_format.hpp"
 
 namespace climbcover::io {
 namespace {
 
-void appendColour(std::string& out, const Rgb& c) {
+// " r g b" at p; returns the end (at most 12 characters).
+char* writeColour(char* p, const Rgb& c) {
   for (std::uint8_t v : c) {
-    out += ' ';
-    out += std::to_string(int(v));
+    *p++ = ' ';
+    p = std::to_chars(p, p + 3, int(v)).ptr;
   }
+  return p;
 }
 
 const Rgb& colourOf(WaypointKind k) {
@@ -38,21 +42,26 @@ std::string pathPly(const Plan& plan) {
   out += "property int vertex1\nproperty int vertex2\n";
   out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "end_header\n";
+  // A line at a time in a local buffer, one append each (path_csv.cpp).
+  char line[6 * (kFixedMaxChars + 1) + 2 * 24 + 16];
   for (const Waypoint& p : w) {
     const double v[6] = {p.position.x(), p.position.y(), p.position.z(), p.normal.x(), p.normal.y(), p.normal.z()};
+    char* c = line;
     for (int k = 0; k < 6; ++k) {
-      if (k) out += ' ';
-      appendFixed(out, v[k], 6);
+      if (k) *c++ = ' ';
+      c = formatFixed(c, v[k], 6);
     }
-    appendColour(out, colourOf(p.kind));
-    out += '\n';
+    c = writeColour(c, colourOf(p.kind));
+    *c++ = '\n';
+    out.append(line, std::size_t(c - line));
   }
   for (std::size_t n = 0; n < edges; ++n) {
-    out += std::to_string(n);
-    out += ' ';
-    out += std::to_string(n + 1);
-    appendColour(out, stepColour(w[n], w[n + 1]));
-    out += '\n';
+    char* c = std::to_chars(line, line + 24, n).ptr;
+    *c++ = ' ';
+    c = std::to_chars(c, c + 24, n + 1).ptr;
+    c = writeColour(c, stepColour(w[n], w[n + 1]));
+    *c++ = '\n';
+    out.append(line, std::size_t(c - line));
   }
   return out;
 }
