@@ -5,6 +5,7 @@
 add_library(climbcover_coverage STATIC
   skin_samples.cpp
   sweep.cpp
+  turn_fan.cpp
   summary.cpp
   patches.cpp
   skin_mesh.cpp

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "climbcover/core/error.hpp"
+#include "turn_fan.hpp"
 
 namespace climbcover::skin {
 namespace {
@@ -106,6 +107,8 @@ class Sweeper {
       return;
     }
     const double theta_ref = skin_.frame.toCylindrical(a.position).theta;
+    if (dist == 0 && steps >= 2 && st_.fan_turns && turnInPlace(a.position, na, nb, ta, phi, steps, step_travel, theta_ref))
+      return;
     footprint(a.position, na, ta, theta_ref, prev_);
     for (int k = 1; k <= steps; ++k) {
       const double f = double(k) / steps;
@@ -154,6 +157,92 @@ class Sweeper {
     }
   }
 
+  // A turn in place as one fan (turn_fan.hpp): the footprints of every
+  // step, their triangles indexed by direction from the centre, and each
+  // sample of the turn's box tested once against the triangles its
+  // direction selects. The same footprints, triangles and travel sums as
+  // the steps would make. False (nothing done) when the footprints do not
+  // share their centre bit for bit or the fan cannot be indexed.
+  bool turnInPlace(const Eigen::Vector3d& p, const Eigen::Vector3d& na, const Eigen::Vector3d& nb,
+                   const Eigen::Vector3d& ta, double phi, int steps, double step_travel, double theta_ref) {
+    const std::size_t width = std::size_t(2 * k_ + 1);
+    fan_points_.resize(width * std::size_t(steps + 1));
+    footprint(p, na, ta, theta_ref, next_);
+    std::copy(next_.begin(), next_.end(), fan_points_.begin());
+    for (int k = 1; k <= steps; ++k) {
+      const double f = double(k) / steps;
+      const Eigen::Vector3d n = unitOr((1 - f) * na + f * nb, na);
+      const Eigen::Vector3d t0 = Eigen::AngleAxisd(f * phi, na) * ta;
+      const Eigen::Vector3d t = unitOr(t0 - t0.dot(n) * n, ta);
+      footprint(p, n, t, theta_ref, next_);
+      std::copy(next_.begin(), next_.end(), fan_points_.begin() + std::ptrdiff_t(width * std::size_t(k)));
+    }
+    const auto at = [&](int k, int m) -> const Eigen::Vector2d& {
+      return fan_points_[width * std::size_t(k) + std::size_t(m)];
+    };
+    const Eigen::Vector2d centre = at(0, k_);
+    for (int k = 1; k <= steps; ++k)
+      if (at(k, k_) != centre) return false;
+    const int mid = steps / 2;
+    fan_.start(centre, at(mid, 0) - centre, at(mid, 2 * k_) - centre);
+    for (int k = 1; k <= steps; ++k)
+      for (int m = 0; m < 2 * k_; ++m) {  // as sweepBetween: prev = step k - 1, next = step k
+        const Eigen::Vector2d &pu = at(k - 1, m), &pv = at(k - 1, m + 1), &nu = at(k, m), &nv = at(k, m + 1);
+        const int side = m < k_ ? 0 : 1;
+        const Triangle t0 = triangle(pu, pv, nv), t1 = triangle(pu, nv, nu);
+        if (t0.valid) fan_.add(t0, k - 1, side, pu, pv, nv);
+        if (t1.valid) fan_.add(t1, k - 1, side, pu, nv, nu);
+      }
+    if (!fan_.index()) return false;
+    // The steps' travel, summed as the steps sum it.
+    fan_t_.resize(std::size_t(steps) + 1);
+    fan_t_[0] = travel_;
+    for (int k = 1; k <= steps; ++k) fan_t_[std::size_t(k)] = fan_t_[std::size_t(k) - 1] + step_travel;
+    travel_ = fan_t_[std::size_t(steps)];
+    fanCells();
+    ++result_.fanned_turns;
+    return true;
+  }
+
+  // Every sample of the cells under the fan's triangles, tested once.
+  void fanCells() {
+    const std::vector<Triangle>& tris = fan_.triangles();
+    if (tris.empty()) return;
+    int r0 = INT_MAX, r1 = INT_MIN, j0 = INT_MAX, j1 = INT_MIN;
+    double th0 = INFINITY, th1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+    for (const Triangle& t : tris) {
+      r0 = std::min(r0, t.r0), r1 = std::max(r1, t.r1), j0 = std::min(j0, t.j0), j1 = std::max(j1, t.j1);
+      th0 = std::min(th0, t.th0), th1 = std::max(th1, t.th1), z0 = std::min(z0, t.z0), z1 = std::max(z1, t.z1);
+    }
+    for (int r = r0; r <= r1; ++r) {
+      const int row = g_.wrapRow(r);
+      const double offset = double(r - row) * g_.dtheta;
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t c = g_.index(row, j);
+        const std::size_t begin = skin_.cell_begin[c], count = skin_.cell_begin[c + 1] - begin;
+        if (count == 0) continue;
+        int a0 = 0, a1 = 0, b0 = 0, b1 = int(count) - 1, n_axial = int(count);
+        if (skin_.in_strata) {
+          const SkinSamples::Lattice l = skin_.lattice[c];
+          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, l.n_theta * inv_dtheta_, l.n_theta, a0, a1);
+          strata(z0, z1, g_.z_min + j * g_.dz, l.n_axial * inv_dz_, l.n_axial, b0, b1);
+          n_axial = l.n_axial;
+        }
+        for (int a = a0; a <= a1; ++a)
+          for (int b = b0; b <= b1; ++b) {
+            const std::size_t n = begin + std::size_t(a) * std::size_t(n_axial) + std::size_t(b);
+            const double x = double(th_[n]) + offset, y = ax_[n];
+            if (x < th0 || x > th1 || y < z0 || y > z1) continue;  // no triangle's box holds it
+            // covers: a step tests a sample only in the cells of its
+            // triangles' boxes (a float theta may stray past its cell).
+            fan_.forEachCandidate(x, y, [&](const Triangle& t, int step) {
+              if (t.covers(r, j) && t.inside(x, y)) hit(n, fan_t_[std::size_t(step)], fan_t_[std::size_t(step) + 1]);
+            });
+          }
+      }
+    }
+  }
+
   void hit(std::size_t s, double t0, double t1) {
     if (last_sweep_[s] == sweep_ && t0 - last_travel_[s] <= gap_) {
       last_travel_[s] = t1;
@@ -164,43 +253,9 @@ class Sweeper {
     last_travel_[s] = t1;
   }
 
-  // One triangle's inside test in (theta, z) and the cells it is tested in.
-  struct Triangle {
-    bool valid = false;
-    double sign = 1, eps = 0, th0 = 0, th1 = 0, z0 = 0, z1 = 0;
-    double ax = 0, ay = 0, bx = 0, by = 0, cx = 0, cy = 0;
-    double dx0 = 0, dy0 = 0, dx1 = 0, dy1 = 0, dx2 = 0, dy2 = 0;
-    int r0 = 0, r1 = -1, j0 = 0, j1 = -1;  // unwrapped rows, columns
-    // Edge functions; the sign of the area decides the side. The same
-    // doubles in the same order as written out with Eigen's x() and y().
-    bool inside(double x, double y) const {
-      const double e0 = sign * (dx0 * (y - ay) - dy0 * (x - ax));
-      const double e1 = sign * (dx1 * (y - by) - dy1 * (x - bx));
-      const double e2 = sign * (dx2 * (y - cy) - dy2 * (x - cx));
-      return (x >= th0) & (x <= th1) & (y >= z0) & (y <= z1) & (e0 >= eps) & (e1 >= eps) & (e2 >= eps);
-    }
-    bool covers(int r, int j) const { return valid && r >= r0 && r <= r1 && j >= j0 && j <= j1; }
-  };
-
+  using Triangle = detail::Triangle;
   Triangle triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) const {
-    Triangle t;
-    const double area2 = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    const double scale = std::max({std::abs(b.x() - a.x()), std::abs(c.x() - a.x()), 1e-300}) *
-                         std::max({std::abs(b.y() - a.y()), std::abs(c.y() - a.y()), 1e-300});
-    if (!(std::abs(area2) > 1e-12 * scale)) return t;
-    t.sign = area2 > 0 ? 1 : -1;
-    t.eps = -1e-12 * std::abs(area2);
-    t.th0 = std::min({a.x(), b.x(), c.x()}), t.th1 = std::max({a.x(), b.x(), c.x()});
-    t.z0 = std::min({a.y(), b.y(), c.y()}), t.z1 = std::max({a.y(), b.y(), c.y()});
-    t.j0 = std::max(0, int(std::floor((t.z0 - g_.z_min) / g_.dz)));
-    t.j1 = std::min(g_.j_max - 1, int(std::floor((t.z1 - g_.z_min) / g_.dz)));
-    if (t.j0 > t.j1) return t;
-    t.r0 = int(std::floor((t.th0 - g_.theta_min) / g_.dtheta)), t.r1 = int(std::floor((t.th1 - g_.theta_min) / g_.dtheta));
-    t.ax = a.x(), t.ay = a.y(), t.bx = b.x(), t.by = b.y(), t.cx = c.x(), t.cy = c.y();
-    t.dx0 = t.bx - t.ax, t.dy0 = t.by - t.ay, t.dx1 = t.cx - t.bx, t.dy1 = t.cy - t.by;
-    t.dx2 = t.ax - t.cx, t.dy2 = t.ay - t.cy;
-    t.valid = true;
-    return t;
+    return detail::makeTriangle(g_, a, b, c);
   }
 
   // The strata [lo, hi] of `n` strata of width 1 / `inv_w` from `base` that
@@ -262,6 +317,9 @@ class Sweeper {
   std::vector<int> last_sweep_;
   std::vector<double> last_travel_;
   std::vector<Eigen::Vector2d> prev_, next_;
+  std::vector<Eigen::Vector2d> fan_points_;  // a turn's footprints, step by step
+  std::vector<double> fan_t_;                // travel at each step's start (and the end)
+  detail::TurnFan fan_;
   SweepResult result_;
 };
 
@@ -367,6 +425,7 @@ SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& 
   worker.join();
   if (failure) std::rethrow_exception(failure);
   SweepResult a = first.take();
+  second.fanned_turns += a.fanned_turns;
   for (std::size_t k = 0; k < second.passes.size(); ++k)
     second.passes[k] = std::uint16_t(std::min<unsigned>(65535u, unsigned(a.passes[k]) + second.passes[k]));
   return second;  // its sweeps and scanning travel continue the first part's

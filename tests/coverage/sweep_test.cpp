@@ -3,7 +3,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/coverage/summary.hpp"
@@ -373,6 +375,66 @@ TEST(SweepCounter, TwoThreadsCountWhatOneCounts) {
   EXPECT_EQ(serial.sweeps, split.sweeps);
   EXPECT_EQ(serial.sweeps, 12u);
   EXPECT_EQ(serial.scanning_travel_m, split.scanning_travel_m);  // bit for bit: the same sums in the same order
+}
+
+}  // namespace
+}  // namespace climbcover::skin
+
+namespace climbcover::skin {
+namespace {
+
+// Turning in place as one fan (turn_fan.hpp) counts what the steps count,
+// sample for sample: random walks on a cone with a hatch, across the seam,
+// legs between turns of every size up to a half turn, either way, for
+// several line resolutions (K), turn steps and sample spacings, with the
+// sensor on and off. The oracle is the step-by-step sweep.
+TEST(SweepCounter, TurnsAsOneFanCountWhatTheirStepsCount) {
+  const Radius r = [](double z) { return 1.0 + 0.15 * z; };
+  const Hatch h{-0.4, 0.1, 1.0, 1.6};
+  const GridAssets a = revolution(90, 24, 0.125, r, &h);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<SensorPose> poses;
+  double theta = 2.9, z = 1.2;  // beside the seam at theta = pi
+  for (int leg = 0; leg < 120; ++leg) {
+    const double turn = (unit(rng) * 2 - 1) * M_PI;  // up to half a turn, either way
+    const double heading = std::atan2(std::sin(turn + leg), std::cos(turn + leg));
+    const double dt = std::cos(heading), dz = std::sin(heading);
+    const bool scan = unit(rng) < 0.8;
+    // Arrival and departure at one point, headings apart by the turn.
+    poses.push_back(poseAt(a, r, theta, z, std::cos(heading - turn), std::sin(heading - turn), scan));
+    poses.push_back(poseAt(a, r, theta, z, dt, dz, scan));
+    const double step = 0.05 + 0.2 * unit(rng);
+    theta += dt * step / r(z);
+    z = std::clamp(z + dz * step, 0.4, 2.6);
+  }
+  std::size_t compared = 0;
+  for (const int k : {1, 2, 3})
+    for (const double turn_deg : {2.0, 4.0, 10.0})
+      for (const double spacing : {0.02, 0.05}) {
+        const SkinSamples skin = skinFromGrid(a, {spacing, 1});
+        SweepSettings fan;
+        fan.sensor_width = kWidth;
+        fan.points_per_half = k;
+        fan.max_turn_rad = turn_deg * M_PI / 180;
+        SweepSettings steps = fan;
+        steps.fan_turns = false;
+        const SweepResult by_fan = countPasses(skin, poses, fan), by_steps = countPasses(skin, poses, steps);
+        EXPECT_GT(by_fan.fanned_turns, 60u) << "the turns were swept as fans";
+        EXPECT_EQ(by_steps.fanned_turns, 0u);
+        ASSERT_EQ(by_fan.passes.size(), by_steps.passes.size());
+        std::size_t differ = 0, scanned = 0;
+        for (std::size_t n = 0; n < by_fan.passes.size(); ++n) {
+          differ += by_fan.passes[n] != by_steps.passes[n];
+          scanned += by_steps.passes[n] > 0;
+        }
+        EXPECT_EQ(differ, 0u) << "K " << k << ", " << turn_deg << " degree steps, spacing " << spacing;
+        EXPECT_GT(scanned, skin.size() / 10);
+        EXPECT_EQ(by_fan.sweeps, by_steps.sweeps);
+        EXPECT_EQ(by_fan.scanning_travel_m, by_steps.scanning_travel_m);
+        ++compared;
+      }
+  EXPECT_EQ(compared, 18u);
 }
 
 }  // namespace

@@ -66,12 +66,17 @@ struct SweepSettings {
   // first would leave (travel, sweep count), so the passes are those of one
   // thread, bit for bit.
   unsigned threads = 1;
+  // A turn in place as one fan of its steps' triangles (turn_fan.hpp): the
+  // same passes, a third of the work. False: step by step (the reference
+  // the tests compare it with).
+  bool fan_turns = true;
 };
 
 struct SweepResult {
   std::vector<std::uint16_t> passes;  // per sample (saturates at 65535)
   std::size_t sweeps = 0;             // runs of scanning motions
   double scanning_travel_m = 0;       // centre distance travelled with the sensor on
+  std::size_t fanned_turns = 0;       // turns in place swept as one fan (SweepSettings::fan_turns)
 };
 
 // Throws InputError naming --sensor-width when the width is not positive or
