@@ -187,14 +187,27 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   }
 
   const int thick = std::max(1, int(m.scale / 3));
-  for (const ConnectingSegment& c : p.connections) {
-    cv::Point prev = m.centre(c.from);
-    for (CellIndex q : c.cells) {
-      const cv::Point next = m.centre(q);
-      cv::line(canvas, prev, next, bgr(kConnectColour), thick, cv::LINE_8);
-      prev = next;
+  // A chain of cells drawn as one line per straight stretch: a thick line
+  // is a polygon and two round caps for OpenCV (12 k instructions each, a
+  // third of drawing the demo's figure when drawn cell by cell).
+  std::vector<CellIndex> chain;
+  const auto drawChain = [&](const cv::Scalar& colour) {
+    std::size_t from = 0;
+    for (std::size_t n = 1; n < chain.size(); ++n) {
+      const bool last = n + 1 == chain.size();
+      const bool bends = !last && (chain[n + 1].i - chain[n].i != chain[n].i - chain[n - 1].i ||
+                                   chain[n + 1].j - chain[n].j != chain[n].j - chain[n - 1].j);
+      if (last || bends) {
+        cv::line(canvas, m.centre(chain[from]), m.centre(chain[n]), colour, thick, cv::LINE_8);
+        from = n;
+      }
     }
-    cv::line(canvas, prev, m.centre(c.to), bgr(kConnectColour), thick, cv::LINE_8);
+  };
+  for (const ConnectingSegment& c : p.connections) {
+    chain.assign(1, c.from);
+    chain.insert(chain.end(), c.cells.begin(), c.cells.end());
+    chain.push_back(c.to);
+    drawChain(bgr(kConnectColour));
   }
   for (int k : p.unreachable) {
     const InspectionSegment& s = p.segments[std::size_t(k)];
@@ -205,8 +218,8 @@ std::string planPng(const GridAssets& a, const Plan& p) {
     cv::line(canvas, m.centre(s.begin()), m.centre(s.end()), bgr(kInspectColour), thick, cv::LINE_8);
   }
   for (const BorderPass& b : p.borders) {
-    for (std::size_t n = 1; n < b.cells.size(); ++n)
-      cv::line(canvas, m.centre(b.cells[n - 1]), m.centre(b.cells[n]), bgr(kBorderColour), thick, cv::LINE_8);
+    chain = b.cells;
+    drawChain(bgr(kBorderColour));
     if (b.cells.size() == 1) cv::circle(canvas, m.centre(b.cells[0]), thick, bgr(kBorderColour), cv::FILLED, cv::LINE_8);
   }
   cv::circle(canvas, m.centre(p.start), std::max(4, int(2 * m.scale)), kStart, 2, cv::LINE_8);
