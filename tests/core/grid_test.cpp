@@ -32,6 +32,12 @@ TEST(GridGeometry, SeamSeenFromBothSides) {
   EXPECT_EQ(g.rowOf(M_PI + 1e-9), 0);  // wraps
   EXPECT_EQ(g.wrapRow(-1), g.i_max - 1);
   EXPECT_EQ(g.wrapRow(g.i_max), 0);
+  // Every row from five turns below to five above: the true modulo.
+  for (int i = -5 * g.i_max; i <= 5 * g.i_max; ++i) {
+    const int w = g.wrapRow(i);
+    ASSERT_TRUE(w >= 0 && w < g.i_max) << i;
+    ASSERT_EQ((i - w) % g.i_max, 0) << i;
+  }
   EXPECT_TRUE(g.crossesSeam(0, g.i_max - 1));
   EXPECT_TRUE(g.crossesSeam(g.i_max - 1, 0));
   EXPECT_FALSE(g.crossesSeam(0, 1));

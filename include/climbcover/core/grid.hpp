@@ -40,7 +40,11 @@ struct GridGeometry {
   double axial(int j) const { return z_min + (j + 0.5) * dz; }
 
   // Row index of any integer row on the periodic circle, in [0, i_max).
-  int wrapRow(int i) const { return ((i % i_max) + i_max) % i_max; }
+  // Rows already on it (nearly every call: the sweep's and the skin
+  // samples' neighbours) skip the two divisions.
+  int wrapRow(int i) const {
+    return unsigned(i) < unsigned(i_max) ? i : ((i % i_max) + i_max) % i_max;
+  }
   // True when a step from row a to row b (|a-b| <= 1 after wrapping) crosses
   // the seam, i.e. goes between row 0 and row i_max-1 directly.
   bool crossesSeam(int a, int b) const {
