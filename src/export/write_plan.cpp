@@ -22,20 +22,27 @@ const FolderKind& planFolderKind() {
 
 void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const Plan& plan,
                const PlanOutputOptions& options) {
-  // Encode first: a failure here leaves nothing behind. The expected skin
-  // coverage (plan.json) is the largest part and needs nothing the other
-  // files need, so it runs on a second thread while they are encoded: the
-  // same bytes, less wall time on a machine with a free core
-  // (docs/performance.md, "Writes"). future::get() rethrows its errors.
+  // The expected skin coverage (plan.json) is the largest part and needs
+  // nothing the other files need, so it runs on a second thread while they
+  // are encoded and written: the same bytes, less wall time on a machine
+  // with a free core (docs/performance.md, "Writes"). Each file goes into
+  // the temporary folder as soon as it is encoded, so that its write-back
+  // runs while the coverage is still being swept; a failure anywhere leaves
+  // nothing behind (the temporary folder goes with `out`), and
+  // future::get() rethrows the coverage's errors.
   std::future<ExpectedCoverage> expected = std::async(std::launch::async, [&] {
     const std::shared_ptr<const skin::SkinSamples> skin =
         options.skin.valid() ? options.skin.get() : expectedCoverageSkin(assets);
     return expectedSkinCoverage(*skin, assets, plan.waypoints, plan.sensor_width);
   });
-  const std::string csv = pathCsv(assets.geometry, plan);
-  const std::string png = imaging::plugin().planPng(assets, plan);  // OpenCV: the plugin
-  const std::string ply = pathPly(plan);
-  const std::string poses = posesCsv(assets, plan);
+  AtomicDir out(dir, planFolderKind());
+  const auto put = [&out](const char* name, const std::string& data) {
+    out.fill([&](const std::filesystem::path& tmp) { writeFile(tmp / name, data); });
+  };
+  put(kPathCsvFile, pathCsv(assets.geometry, plan));
+  put(kPlanPngFile, imaging::plugin().planPng(assets, plan));  // OpenCV: the plugin
+  put(kPathPlyFile, pathPly(plan));
+  put(kPosesCsvFile, posesCsv(assets, plan));
   PlanJsonOptions json_options;
   json_options.timings = options.timings;
   if (!options.assets_dir.empty()) {
@@ -47,15 +54,7 @@ void writePlan(const std::filesystem::path& dir, const GridAssets& assets, const
     json_options.assets_grid_sha256 = sha256FileHex(options.assets_dir / "grid.json");
   }
   json_options.expected = expected.get();
-  const std::string json = planJsonText(assets.geometry, plan, json_options);
-  AtomicDir out(dir, planFolderKind());
-  out.fill([&](const std::filesystem::path& tmp) {
-    writeFile(tmp / kPathCsvFile, csv);
-    writeFile(tmp / kPlanJsonFile, json);
-    writeFile(tmp / kPlanPngFile, png);
-    writeFile(tmp / kPathPlyFile, ply);
-    writeFile(tmp / kPosesCsvFile, poses);
-  });
+  put(kPlanJsonFile, planJsonText(assets.geometry, plan, json_options));
   out.commit();
 }
 
