@@ -105,7 +105,21 @@ void RleDeflater::matches(std::size_t n) {
 }
 
 void RleDeflater::adlerRun(std::uint8_t v, std::size_t n) {
-  // n bytes v: b gains n a + v n (n + 1) / 2, a gains n v (RFC 1950 8.2).
+  if (n == 1) {  // most runs of a row that differs from the one above
+    a_ += v;
+    if (a_ >= kAdlerMod) a_ -= kAdlerMod;
+    b_ += a_;
+    if (b_ >= kAdlerMod) b_ -= kAdlerMod;
+    return;
+  }
+  // n bytes v: b gains n a + v n (n + 1) / 2, a gains n v (RFC 1950 8.2):
+  // in 64 bits below 2^24 bytes (2^64 / 255 / 2^47), else in 128.
+  if (n < (std::size_t(1) << 24)) {
+    const std::uint64_t nn = n;
+    b_ = std::uint32_t((b_ + nn * a_ + v * (nn * (nn + 1) / 2)) % kAdlerMod);
+    a_ = std::uint32_t((a_ + nn * v) % kAdlerMod);
+    return;
+  }
   using u128 = unsigned __int128;
   const u128 nn = n;
   b_ = std::uint32_t((b_ + nn * a_ + u128(v) * (nn * (nn + 1) / 2)) % kAdlerMod);
@@ -125,6 +139,16 @@ void RleDeflater::run(std::uint8_t value, std::size_t n) {
 void RleDeflater::bytes(const std::uint8_t* data, std::size_t n) {
   for (std::size_t k = 0; k < n;) {
     const std::uint8_t v = data[k];
+    if (k + 1 < n && data[k + 1] != v) {  // a lone byte: no run to measure
+      adlerRun(v, 1);
+      if (last_ == v) {  // it repeats the last byte: still one literal (a match needs 3)
+        matches(1);
+      } else {
+        literal(v);
+      }
+      ++k;
+      continue;
+    }
     const std::size_t len = runLength(data + k, n - k, v);
     run(v, len);
     k += len;
