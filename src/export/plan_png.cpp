@@ -164,7 +164,10 @@ std::string planPng(const GridAssets& a, const Plan& p) {
   m.y0 = kMargin + title_height + kSeamBand;
   const int legend_y = m.y0 + m.height + kSeamBand + kLegendRow / 2;
   const int canvas_height = legend_y + legend_rows * kLegendRow + kMargin;
-  cv::Mat canvas(canvas_height, canvas_width, CV_8UC3, cv::Scalar(255, 255, 255));
+  // White: all bytes 255, one memset (a Scalar fill is a byte-by-byte loop,
+  // 5.6 M instructions for the demo's 5.6 MB figure).
+  cv::Mat canvas(canvas_height, canvas_width, CV_8UC3);
+  std::memset(canvas.data, 255, canvas.total() * canvas.elemSize());
 
   for (std::size_t n = 0; n < lines.size(); ++n) text(canvas, lines[n], {kMargin, kMargin + 12 + int(n) * kLegendRow});
 
