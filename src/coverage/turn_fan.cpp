@@ -30,8 +30,6 @@ void TurnFan::start(const Eigen::Vector2d& centre, const Eigen::Vector2d& toward
   step_.clear();
   span_.clear();
   vertices_.clear();
-  for (auto& half : bucket_)
-    for (std::vector<int>& b : half) b.clear();
 }
 
 void TurnFan::add(const Triangle& t, int step, int side, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -47,6 +45,12 @@ void TurnFan::add(const Triangle& t, int step, int side, const Eigen::Vector2d& 
 bool TurnFan::index() {
   for (int s = 0; s < 2; ++s)
     if (!(std::abs(ux_[s]) + std::abs(uy_[s]) > 0) || !std::isfinite(ux_[s] + uy_[s])) return false;
+  buckets_ = kMinBuckets;
+  while (buckets_ < kMaxBuckets && std::size_t(buckets_) * 2 < tri_.size()) buckets_ *= 2;  // ~4 per bucket a half
+  for (auto& half : bucket_) {
+    if (half.size() < std::size_t(buckets_)) half.resize(std::size_t(buckets_));
+    for (int b = 0; b < buckets_; ++b) half[std::size_t(b)].clear();
+  }
   const Eigen::Vector2d centre(cx_, cy_);
   for (std::size_t k = 0; k < tri_.size(); ++k) {
     Span& sp = span_[k];

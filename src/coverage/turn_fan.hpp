@@ -65,7 +65,10 @@ class TurnFan {
   }
 
  private:
-  static constexpr int kBuckets = 64;  // over the pseudo-angle's (-2, 2]
+  // Buckets over the pseudo-angle's (-2, 2]: 64, or about one per 4
+  // triangles of a half for fine turn steps (`coverage --turn-step`), so
+  // that a sample meets a few triangles whatever the step.
+  static constexpr int kMinBuckets = 64, kMaxBuckets = 8192;
   struct Span {
     double lo = 0, hi = 0;  // pseudo-angle range on its half, margin included
     int side = 0;
@@ -78,7 +81,7 @@ class TurnFan {
     if (u >= 0) return w / sum;
     return w >= 0 ? 2 - w / sum : -2 - w / sum;
   }
-  static int bucketOf(double pa) { return std::clamp(int((pa + 2) * (kBuckets / 4.0)), 0, kBuckets - 1); }
+  int bucketOf(double pa) const { return std::clamp(int((pa + 2) * (buckets_ / 4.0)), 0, buckets_ - 1); }
 
   double cx_ = 0, cy_ = 0, tiny_ = 0;
   double ux_[2] = {1, 1}, uy_[2] = {0, 0};
@@ -86,7 +89,8 @@ class TurnFan {
   std::vector<int> step_;
   std::vector<Span> span_;
   std::vector<std::array<Eigen::Vector2d, 3>> vertices_;
-  std::array<std::array<std::vector<int>, kBuckets>, 2> bucket_;
+  int buckets_ = kMinBuckets;
+  std::array<std::vector<std::vector<int>>, 2> bucket_;
 };
 
 }  // namespace climbcover::skin::detail

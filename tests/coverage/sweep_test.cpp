@@ -410,7 +410,7 @@ TEST(SweepCounter, TurnsAsOneFanCountWhatTheirStepsCount) {
   }
   std::size_t compared = 0;
   for (const int k : {1, 2, 3})
-    for (const double turn_deg : {2.0, 4.0, 10.0})
+    for (const double turn_deg : {0.5, 2.0, 4.0, 10.0})  // 0.5: a fan of hundreds of triangles a half
       for (const double spacing : {0.02, 0.05}) {
         const SkinSamples skin = skinFromGrid(a, {spacing, 1});
         SweepSettings fan;
@@ -434,7 +434,7 @@ TEST(SweepCounter, TurnsAsOneFanCountWhatTheirStepsCount) {
         EXPECT_EQ(by_fan.scanning_travel_m, by_steps.scanning_travel_m);
         ++compared;
       }
-  EXPECT_EQ(compared, 18u);
+  EXPECT_EQ(compared, 24u);
 }
 
 }  // namespace
