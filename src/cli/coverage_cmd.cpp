@@ -160,6 +160,7 @@ const io::FolderKind& coverageFolderKind() {
 CoverageOutcome measureCoverage(const io::PlanFolder& f, const CoverageOptions& o, const Output& out) {
   if (!(o.spacing > 0) || !std::isfinite(o.spacing)) throw InputError("--spacing", "must be a positive length in metres");
   skin::SweepSettings st;
+  st.threads = 2;  // the same passes as one thread (sweep.hpp), on the machine's two cores
   st.sensor_width = std::isnan(o.sensor_width) ? f.plan.sensor_width : o.sensor_width;
   if (!(st.sensor_width > 0) || !std::isfinite(st.sensor_width))
     throw InputError("--sensor-width", "must be a positive width in metres");

@@ -343,12 +343,13 @@ TEST(SweepCounter, SamplesWithoutSurfacePointsCountTheSamePasses) {
   EXPECT_EQ(countPasses(full, poses, st).passes, countPasses(lean, poses, st).passes);
 }
 
-// Two threads (plan.json's expected coverage) count what one does: the
-// path is cut at a motion with the sensor off past its middle and the
-// second part resumes with the first part's travel and sweep count. A
-// boustrophedon of overlapping strips, some swept twice on either side of
-// the cut, and turns in place, so that samples are hit in both parts.
-TEST(SweepCounter, TwoThreadsCountWhatOneCounts) {
+// Several threads (plan.json's expected coverage, `coverage`) count what
+// one does: the path is cut into parts at motions with the sensor off, and
+// each part resumes with the travel and sweep count one sweeper would have
+// there. A boustrophedon of overlapping strips, some swept twice on either
+// side of a cut, and turns in place, so that samples are hit in several
+// parts.
+TEST(SweepCounter, SeveralThreadsCountWhatOneCounts) {
   const Radius r = [](double z) { return 1.0 + 0.15 * z; };
   const Hatch h{-0.4, 0.1, 1.0, 1.6};
   const GridAssets a = revolution(90, 24, 0.125, r, &h);
@@ -361,20 +362,24 @@ TEST(SweepCounter, TwoThreadsCountWhatOneCounts) {
   const SkinSamples skin = skinFromGrid(a, {0.03, 1});
   SweepSettings one;
   one.sensor_width = kWidth;
-  SweepSettings two = one;
-  two.threads = 2;
-  const SweepResult serial = countPasses(skin, poses, one), split = countPasses(skin, poses, two);
-  ASSERT_EQ(serial.passes.size(), split.passes.size());
-  std::size_t differ = 0, twice = 0;
-  for (std::size_t n = 0; n < serial.passes.size(); ++n) {
-    differ += serial.passes[n] != split.passes[n];
-    twice += serial.passes[n] >= 3;
-  }
-  EXPECT_EQ(differ, 0u);
-  EXPECT_GT(twice, skin.size() / 20);  // the strips overlap: samples counted in both parts
-  EXPECT_EQ(serial.sweeps, split.sweeps);
+  const SweepResult serial = countPasses(skin, poses, one);
   EXPECT_EQ(serial.sweeps, 12u);
-  EXPECT_EQ(serial.scanning_travel_m, split.scanning_travel_m);  // bit for bit: the same sums in the same order
+  for (const unsigned threads : {2u, 3u, 8u}) {  // 8, 12 and 32 parts of 12 sweeps: some parts hold none
+    SweepSettings many = one;
+    many.threads = threads;
+    const SweepResult split = countPasses(skin, poses, many);
+    ASSERT_EQ(serial.passes.size(), split.passes.size());
+    std::size_t differ = 0, twice = 0;
+    for (std::size_t n = 0; n < serial.passes.size(); ++n) {
+      differ += serial.passes[n] != split.passes[n];
+      twice += serial.passes[n] >= 3;
+    }
+    EXPECT_EQ(differ, 0u) << threads;
+    EXPECT_GT(twice, skin.size() / 20);  // the strips overlap: samples counted in several parts
+    EXPECT_EQ(serial.sweeps, split.sweeps) << threads;
+    EXPECT_EQ(serial.scanning_travel_m, split.scanning_travel_m) << threads;  // bit for bit: the same sums in order
+    EXPECT_EQ(serial.fanned_turns, split.fanned_turns) << threads;
+  }
 }
 
 }  // namespace

@@ -61,10 +61,11 @@ struct SweepSettings {
   double max_turn_rad = 0.035;  // 2 degrees
   double pass_gap = 0;          // m; 0: half the sensor width
   const SkinProjector* projector = nullptr;  // null: radial projection (a projector must be safe to call from two threads)
-  // Threads that sweep parts of the path (1 or 2). The path is cut at a
-  // motion with the sensor off; the second part starts from the state the
-  // first would leave (travel, sweep count), so the passes are those of one
-  // thread, bit for bit.
+  // Threads that sweep parts of the path (1 to 8). The path is cut into
+  // four parts a thread at motions with the sensor off, which the threads
+  // take in order; each part starts from the state one sweeper would have
+  // there (travel, sweep count), so the passes are those of one thread,
+  // bit for bit.
   unsigned threads = 1;
   // A turn in place as one fan of its steps' triangles (turn_fan.hpp): the
   // same passes, a third of the work. False: step by step (the reference
