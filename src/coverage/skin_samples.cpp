@@ -1,6 +1,7 @@
 #include "climbcover/coverage/skin_samples.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -86,11 +87,23 @@ void sideLengths(const SurfacePoint& p, double& per_rad, double& per_m) {
 
 }  // namespace
 
-SkinSamples::Lattice cellLattice(const GridAssets& assets, std::size_t c, double spacing) {
+namespace {
+
+// Which labels are traversable, by id: one load per cell instead of the
+// table's search (LabelTable::traversable, the same answer).
+using TraversableById = std::array<bool, 256>;
+
+TraversableById traversableById(const LabelTable& labels) {
+  TraversableById t{};
+  for (int id = 0; id < 256; ++id) t[std::size_t(id)] = labels.traversable(LabelId(id));
+  return t;
+}
+
+// cellLattice for a cell known to be traversable skin.
+SkinSamples::Lattice skinLattice(const GridAssets& assets, std::size_t c, double spacing) {
   // As many strata as the cell's longest side needs, the sides measured at
   // the four quarter points (the slope differs on each side of the centre).
   const GridGeometry& g = assets.geometry;
-  if (!assets.labels.traversable(assets.label[c]) || !std::isfinite(assets.radius[c])) return {};
   const CellIndex ci = g.cell(c);
   double len_theta = 0, len_z = 0;
   for (const double fu : {0.25, 0.75})
@@ -106,6 +119,13 @@ SkinSamples::Lattice cellLattice(const GridAssets& assets, std::size_t c, double
     return std::uint16_t(std::clamp(int(std::ceil(len / spacing - 1e-9)), 1, kMaxStrataPerSide));
   };
   return {strata(len_theta), strata(len_z)};
+}
+
+}  // namespace
+
+SkinSamples::Lattice cellLattice(const GridAssets& assets, std::size_t c, double spacing) {
+  if (!assets.labels.traversable(assets.label[c]) || !std::isfinite(assets.radius[c])) return {};
+  return skinLattice(assets, c, spacing);
 }
 
 double SkinSamples::area() const {
@@ -137,10 +157,12 @@ SkinSamples skinFromGrid(const GridAssets& assets, const SkinSamplingSettings& s
   skin.lattice.assign(g.cells(), {});
   skin.cell_begin.assign(g.cells() + 1, 0);
 
+  const TraversableById trav = traversableById(assets.labels);
   std::size_t total = 0;
   for (std::size_t c = 0; c < g.cells(); ++c) {
     skin.cell_begin[c] = std::uint32_t(total);
-    skin.lattice[c] = cellLattice(assets, c, settings.spacing);
+    if (trav[assets.label[c]] && std::isfinite(assets.radius[c]))
+      skin.lattice[c] = skinLattice(assets, c, settings.spacing);
     total += std::size_t(skin.lattice[c].n_theta) * skin.lattice[c].n_axial;
     if (total >= kMaxSamples)
       throw InputError("--spacing", "gives more than 2^31 skin samples on this grid; use a larger spacing");
