@@ -10,8 +10,6 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "climbcover/core/error.hpp"
@@ -350,12 +348,29 @@ void writeFileAtomicWith(const fs::path& file, const std::function<void(const fs
 std::string readFile(const fs::path& file) {
   std::error_code ec;
   if (fs::is_directory(file, ec)) throw InputError(file.string(), "is a folder, not a file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot be opened (missing or unreadable)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(file.string(), "read failed");
-  return ss.str();
+  // One buffer of the file's size, filled by read(2): a stringstream grew
+  // by doubling and copied the whole file once more, and its fresh pages
+  // were a sixth of `plan`'s page faults (a fault costs the VM ~20 us).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(file.string(), "cannot be opened (missing or unreadable)");
+  struct stat st {};
+  std::string data;
+  if (::fstat(fd, &st) == 0 && st.st_size > 0) data.resize(std::size_t(st.st_size));
+  std::size_t used = 0;
+  for (;;) {
+    if (used == data.size()) data.resize(std::max<std::size_t>(4096, 2 * data.size()));  // grew, or no size (a pipe)
+    const ssize_t n = ::read(fd, &data[used], data.size() - used);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw InputError(file.string(), "read failed");
+    }
+    if (n == 0) break;
+    used += std::size_t(n);
+  }
+  ::close(fd);
+  data.resize(used);
+  return data;
 }
 
 }  // namespace climbcover::io
