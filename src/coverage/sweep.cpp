@@ -102,7 +102,8 @@ SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& 
   starts.push_back(motions);
   const std::size_t parts = starts.size() - 1;
   if (parts == 1) {
-    Sweeper sweeper(skin, settings);
+    const detail::SampleCoords coords(skin);
+    Sweeper sweeper(skin, settings, &coords);
     run(sweeper, 0, motions);
     return sweeper.take();
   }
@@ -111,7 +112,8 @@ SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& 
   // initial state; a part after it waits for the pass (a fraction of one
   // part's time).
   std::vector<Sweeper::State> at(parts);
-  Sweeper dry(skin, settings, true);
+  Sweeper dry(skin, settings, nullptr);
+  const detail::SampleCoords coords(skin);
   std::promise<void> states;
   const std::shared_future<void> states_ready = states.get_future().share();
   const std::size_t workers = std::min<std::size_t>(settings.threads, parts);
@@ -120,7 +122,7 @@ SweepResult countPasses(const SkinSamples& skin, const std::vector<SensorPose>& 
   std::atomic<std::size_t> next{0};
   const auto work = [&](std::size_t w) {
     try {
-      Sweeper s(skin, settings);
+      Sweeper s(skin, settings, &coords);
       for (std::size_t p = next++; p < parts; p = next++) {  // increasing parts per worker
         if (p > 0) {
           states_ready.wait();

@@ -33,22 +33,32 @@ inline Eigen::Vector3d tangent(const SensorPose& p) {
   return t.normalized();
 }
 
+// The samples' (theta, z) apart from the rest of SkinSample, for the inside
+// tests' locality; built once and shared by every thread's Sweeper (a copy
+// each was a megabyte of fresh pages per thread).
+struct SampleCoords {
+  explicit SampleCoords(const SkinSamples& skin) : th(skin.size()), ax(skin.size()) {
+    for (std::size_t n = 0; n < skin.size(); ++n) {
+      th[n] = skin.samples[n].theta;
+      ax[n] = skin.samples[n].axial;
+    }
+  }
+  std::vector<float> th, ax;
+};
+
 class Sweeper {
  public:
-  // `dry`: only the travel, the sweep count and the scanning distance are
-  // kept (the state a second thread starts from), no sample is tested.
-  Sweeper(const SkinSamples& skin, const SweepSettings& st, bool dry = false)
-      : skin_(skin), st_(st), g_(skin.geometry), dry_(dry) {
+  // `coords` null: a dry sweeper, which keeps only the travel, the sweep
+  // count and the scanning distance (the state a later part starts from)
+  // and tests no sample.
+  Sweeper(const SkinSamples& skin, const SweepSettings& st, const SampleCoords* coords)
+      : skin_(skin), st_(st), g_(skin.geometry), dry_(coords == nullptr) {
     half_ = st.sensor_width / 2;
     k_ = std::max(1, st.points_per_half);
     gap_ = st.pass_gap > 0 ? st.pass_gap : half_;
     if (dry_) return;
-    th_.resize(skin.size());
-    ax_.resize(skin.size());
-    for (std::size_t n = 0; n < skin.size(); ++n) {
-      th_[n] = skin.samples[n].theta;
-      ax_[n] = skin.samples[n].axial;
-    }
+    th_ = coords->th.data();
+    ax_ = coords->ax.data();
     result_.passes.assign(skin.size(), 0);
     last_sweep_.assign(skin.size(), -1);
     last_travel_.assign(skin.size(), 0);
@@ -317,7 +327,8 @@ class Sweeper {
   double inv_dtheta_ = 1 / g_.dtheta, inv_dz_ = 1 / g_.dz;
   int k_ = 1, sweep_ = -1;
   bool in_sweep_ = false;
-  std::vector<float> th_, ax_;
+  const float* th_ = nullptr;  // SampleCoords'
+  const float* ax_ = nullptr;
   std::vector<int> last_sweep_;
   std::vector<double> last_travel_;
   std::vector<Eigen::Vector2d> prev_, next_;
