@@ -5,6 +5,7 @@
 #include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "climbcover/core/error.hpp"
 #include "climbcover/export/expected_coverage.hpp"
@@ -128,19 +129,33 @@ void runPlan(const PlanOptions& o, const Output& out) {
   if (!o.start.empty()) s.start = parseCell(o.start, "--start");
   s.strict = o.strict;
   io::AtomicDir::checkReplaceable(o.output, io::planFolderKind());  // before the planning
-  // plan.png is drawn by the imaging plugin (OpenCV): map it on another
-  // core while the assets are read and planned (docs/performance.md).
-  const io::imaging::Preload imaging;
 
+  // Three things run beside the planner: plan.json's skin samples and the
+  // guard's skin model of R (issue 17), which need the assets, and the
+  // imaging plugin (OpenCV, for plan.png), mapped on another core. The two
+  // threads start first and wait for the assets: dlopen holds the loader's
+  // lock for the whole mapping (12-15 ms of CPU), and pthread_create takes
+  // it for the new thread's TLS, so a thread started during the mapping
+  // waited for it, and the planner with it (docs/performance.md).
+  // Declared first, so destroyed last: the two threads read it until their
+  // futures are destroyed (also when the planner throws).
+  std::optional<io::AssetsFile> read;
+  std::promise<const GridAssets*> assets_read;
+  const std::shared_future<const GridAssets*> assets = assets_read.get_future().share();
+  io::PlanOutputOptions po;
+  po.skin = std::async(std::launch::async, [assets] { return io::expectedCoverageSkin(*assets.get()); }).share();
+  std::future<RadiusGuard> guard_check = std::async(std::launch::async, [assets] { return checkRadius(*assets.get()); });
+  const io::imaging::Preload imaging;
   io::AssetLimits limits;
   limits.max_cells = o.max_cells;
-  const io::AssetsFile a = io::readAssets(o.assets, limits);
-  // plan.json's expected coverage sweeps skin samples that depend on the
-  // assets alone: taken on a second core while the planner runs.
-  io::PlanOutputOptions po;
-  po.skin = std::async(std::launch::async, [&a] { return io::expectedCoverageSkin(a.grid); }).share();
-  // So is the guard's skin model of R (issue 17), needed only for a warning.
-  std::future<RadiusGuard> guard_check = std::async(std::launch::async, [&a] { return checkRadius(a.grid); });
+  try {
+    read.emplace(io::readAssets(o.assets, limits));
+  } catch (...) {
+    assets_read.set_exception(std::current_exception());  // the two threads end at once
+    throw;
+  }
+  const io::AssetsFile& a = *read;
+  assets_read.set_value(&a.grid);
   out.progress("plan: " + std::to_string(a.grid.geometry.i_max) + " x " + std::to_string(a.grid.geometry.j_max) +
                " cells");
   // The planner names problems of the grid itself "assets"; the user needs
