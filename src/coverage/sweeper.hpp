@@ -232,27 +232,16 @@ class Sweeper {
       const int row = g_.wrapRow(r);
       const double offset = double(r - row) * g_.dtheta;
       for (int j = j0; j <= j1; ++j) {
-        const std::size_t c = g_.index(row, j);
-        const std::size_t begin = skin_.cell_begin[c], count = skin_.cell_begin[c + 1] - begin;
-        if (count == 0) continue;
-        int a0 = 0, a1 = 0, b0 = 0, b1 = int(count) - 1, n_axial = int(count);
-        if (skin_.in_strata) {
-          const SkinSamples::Lattice l = skin_.lattice[c];
-          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, l.n_theta * inv_dtheta_, l.n_theta, a0, a1);
-          strata(z0, z1, g_.z_min + j * g_.dz, l.n_axial * inv_dz_, l.n_axial, b0, b1);
-          n_axial = l.n_axial;
-        }
-        for (int a = a0; a <= a1; ++a)
-          for (int b = b0; b <= b1; ++b) {
-            const std::size_t n = begin + std::size_t(a) * std::size_t(n_axial) + std::size_t(b);
-            const double x = double(th_[n]) + offset, y = ax_[n];
-            if (x < th0 || x > th1 || y < z0 || y > z1) continue;  // no triangle's box holds it
-            // covers: a step tests a sample only in the cells of its
-            // triangles' boxes (a float theta may stray past its cell).
-            fan_.forEachCandidate(x, y, [&](const Triangle& t, int step) {
-              if (t.covers(r, j) && t.inside(x, y)) hit(n, fan_t_[std::size_t(step)], fan_t_[std::size_t(step) + 1]);
-            });
-          }
+        CellRange cr;
+        if (!cellRange(row, j, offset, th0, th1, z0, z1, cr)) continue;
+        forEachSample(cr, offset, [&](std::size_t n, double x, double y) {
+          if (x < th0 || x > th1 || y < z0 || y > z1) return;  // no triangle's box holds it
+          // covers: a step tests a sample only in the cells of its
+          // triangles' boxes (a float theta may stray past its cell).
+          fan_.forEachCandidate(x, y, [&](const Triangle& t, int step) {
+            if (t.covers(r, j) && t.inside(x, y)) hit(n, fan_t_[std::size_t(step)], fan_t_[std::size_t(step) + 1]);
+          });
+        });
       }
     }
   }
@@ -283,6 +272,39 @@ class Sweeper {
     hi = std::min(n - 1, int(std::floor((v1 + margin - base) * inv_w)));
   }
 
+  // The samples of cell (row, j) in the strata that a box [th0, th1] x
+  // [z0, z1] (unwrapped by `offset`) can reach: sample a * n_axial + b from
+  // `begin` for a in [a0, a1], b in [b0, b1]. False when the cell has none.
+  struct CellRange {
+    std::size_t begin = 0;
+    int a0 = 0, a1 = 0, b0 = 0, b1 = 0, n_axial = 0;
+  };
+  bool cellRange(int row, int j, double offset, double th0, double th1, double z0, double z1, CellRange& r) const {
+    const std::size_t c = g_.index(row, j);
+    r.begin = skin_.cell_begin[c];
+    const std::size_t count = skin_.cell_begin[c + 1] - r.begin;
+    if (count == 0) return false;
+    r.a0 = 0, r.a1 = 0, r.b0 = 0, r.b1 = int(count) - 1, r.n_axial = int(count);
+    if (skin_.in_strata) {  // sample a * n_axial + b in stratum (a, b)
+      const SkinSamples::Lattice l = skin_.lattice[c];
+      // Sample coordinates are floats of the absolute theta; the box is unwrapped by `offset`.
+      strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, l.n_theta * inv_dtheta_, l.n_theta, r.a0, r.a1);
+      strata(z0, z1, g_.z_min + j * g_.dz, l.n_axial * inv_dz_, l.n_axial, r.b0, r.b1);
+      r.n_axial = l.n_axial;
+    }
+    return true;
+  }
+
+  // f(sample, its unwrapped theta, its z) for each sample of the range.
+  template <class F>
+  void forEachSample(const CellRange& cr, double offset, F&& f) const {
+    for (int a = cr.a0; a <= cr.a1; ++a)
+      for (int b = cr.b0; b <= cr.b1; ++b) {
+        const std::size_t n = cr.begin + std::size_t(a) * std::size_t(cr.n_axial) + std::size_t(b);
+        f(n, double(th_[n]) + offset, double(ax_[n]));
+      }
+  }
+
   void quad(const Triangle (&tri)[2], double t0, double t1) {
     int r0 = INT_MAX, r1 = INT_MIN, j0 = INT_MAX, j1 = INT_MIN;
     for (const Triangle& t : tri)
@@ -293,28 +315,17 @@ class Sweeper {
       for (int j = j0; j <= j1; ++j) {
         const bool use0 = tri[0].covers(r, j), use1 = tri[1].covers(r, j);
         if (!use0 && !use1) continue;
-        const std::size_t c = g_.index(row, j);
-        const std::size_t begin = skin_.cell_begin[c], count = skin_.cell_begin[c + 1] - begin;
-        if (count == 0) continue;
-        int a0 = 0, a1 = 0, b0 = 0, b1 = int(count) - 1, n_axial = int(count);
-        if (skin_.in_strata) {  // sample a * n_axial + b in stratum (a, b)
-          const SkinSamples::Lattice l = skin_.lattice[c];
-          double th0 = INFINITY, th1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
-          for (int k = 0; k < 2; ++k)
-            if (k == 0 ? use0 : use1)
-              th0 = std::min(th0, tri[k].th0), th1 = std::max(th1, tri[k].th1), z0 = std::min(z0, tri[k].z0),
-              z1 = std::max(z1, tri[k].z1);
-          // Sample coordinates are floats of the absolute theta; the box is unwrapped by `offset`.
-          strata(th0 - offset, th1 - offset, g_.theta_min + row * g_.dtheta, l.n_theta * inv_dtheta_, l.n_theta, a0, a1);
-          strata(z0, z1, g_.z_min + j * g_.dz, l.n_axial * inv_dz_, l.n_axial, b0, b1);
-          n_axial = l.n_axial;
-        }
-        for (int a = a0; a <= a1; ++a)
-          for (int b = b0; b <= b1; ++b) {
-            const std::size_t n = begin + std::size_t(a) * std::size_t(n_axial) + std::size_t(b);
-            const double x = double(th_[n]) + offset, y = ax_[n];
-            if ((use0 && tri[0].inside(x, y)) | (use1 && tri[1].inside(x, y))) hit(n, t0, t1);
-          }
+        // The box of the triangles that cover the cell.
+        double th0 = INFINITY, th1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+        for (int k = 0; k < 2; ++k)
+          if (k == 0 ? use0 : use1)
+            th0 = std::min(th0, tri[k].th0), th1 = std::max(th1, tri[k].th1), z0 = std::min(z0, tri[k].z0),
+            z1 = std::max(z1, tri[k].z1);
+        CellRange cr;
+        if (!cellRange(row, j, offset, th0, th1, z0, z1, cr)) continue;
+        forEachSample(cr, offset, [&](std::size_t n, double x, double y) {
+          if ((use0 && tri[0].inside(x, y)) | (use1 && tri[1].inside(x, y))) hit(n, t0, t1);
+        });
       }
     }
   }
