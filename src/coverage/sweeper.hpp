@@ -204,8 +204,8 @@ class Sweeper {
         const Eigen::Vector2d &pu = at(k - 1, m), &pv = at(k - 1, m + 1), &nu = at(k, m), &nv = at(k, m + 1);
         const int side = m < k_ ? 0 : 1;
         const Triangle t0 = triangle(pu, pv, nv), t1 = triangle(pu, nv, nu);
-        if (t0.valid) fan_.add(t0, k - 1, side, pu, pv, nv);
-        if (t1.valid) fan_.add(t1, k - 1, side, pu, nv, nu);
+        if (t0.valid) fan_.add(t0, k - 1, side);
+        if (t1.valid) fan_.add(t1, k - 1, side);
       }
     if (!fan_.index()) return false;
     // The steps' travel, summed as the steps sum it.

@@ -29,17 +29,14 @@ void TurnFan::start(const Eigen::Vector2d& centre, const Eigen::Vector2d& toward
   tri_.clear();
   step_.clear();
   span_.clear();
-  vertices_.clear();
 }
 
-void TurnFan::add(const Triangle& t, int step, int side, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                  const Eigen::Vector2d& c) {
+void TurnFan::add(const Triangle& t, int step, int side) {
   tri_.push_back(t);
   step_.push_back(step);
   Span sp;
   sp.side = side;
   span_.push_back(sp);
-  vertices_.push_back({a, b, c});
 }
 
 bool TurnFan::index() {
@@ -56,7 +53,8 @@ bool TurnFan::index() {
     Span& sp = span_[k];
     double lo = INFINITY, hi = -INFINITY;
     bool has_centre = false;
-    for (const Eigen::Vector2d& v : vertices_[k]) {
+    const Triangle& t = tri_[k];  // its vertices, as makeTriangle stored them
+    for (const Eigen::Vector2d& v : {Eigen::Vector2d(t.ax, t.ay), Eigen::Vector2d(t.bx, t.by), Eigen::Vector2d(t.cx, t.cy)}) {
       if (v == centre) {  // the footprints' centre, bit for bit: no direction
         has_centre = true;
         continue;
@@ -73,7 +71,7 @@ bool TurnFan::index() {
     // opposite this half's: else the triangle is tested everywhere.
     if (!(lo >= -kMaxAbs && hi <= kMaxAbs && hi - lo <= kMaxAbs)) sp.all = true;
     // A triangle holding the centre has no cone.
-    if (!has_centre && tri_[k].inside(cx_, cy_)) sp.all = true;
+    if (!has_centre && t.inside(cx_, cy_)) sp.all = true;
     sp.lo = lo - kMargin, sp.hi = hi + kMargin;
     if (sp.all) {
       for (auto& half : bucket_)

@@ -27,10 +27,9 @@ class TurnFan {
   // A new fan about `centre`; `toward[s]`: the direction from the centre
   // to half s of the line at the turn's middle step.
   void start(const Eigen::Vector2d& centre, const Eigen::Vector2d& toward0, const Eigen::Vector2d& toward1);
-  // A valid triangle of step `step`, on half `side` (0, 1) of the line,
-  // with its vertices. Triangles are added in step order.
-  void add(const Triangle& t, int step, int side, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-           const Eigen::Vector2d& c);
+  // A valid triangle of step `step`, on half `side` (0, 1) of the line.
+  // Triangles are added in step order.
+  void add(const Triangle& t, int step, int side);
   // Indexes the triangles; false when a direction is too wide to index
   // (a degenerate turn: the caller then sweeps step by step).
   bool index();
@@ -88,7 +87,6 @@ class TurnFan {
   std::vector<Triangle> tri_;
   std::vector<int> step_;
   std::vector<Span> span_;
-  std::vector<std::array<Eigen::Vector2d, 3>> vertices_;
   int buckets_ = kMinBuckets;
   std::array<std::vector<std::vector<int>>, 2> bucket_;
 };

@@ -140,12 +140,7 @@ void RleDeflater::bytes(const std::uint8_t* data, std::size_t n) {
   for (std::size_t k = 0; k < n;) {
     const std::uint8_t v = data[k];
     if (k + 1 < n && data[k + 1] != v) {  // a lone byte: no run to measure
-      adlerRun(v, 1);
-      if (last_ == v) {  // it repeats the last byte: still one literal (a match needs 3)
-        matches(1);
-      } else {
-        literal(v);
-      }
+      run(v, 1);
       ++k;
       continue;
     }
